@@ -86,8 +86,8 @@ function Workspace() {
           <RenderPanel
             id="dvr"
             mode={viewMode === "superimposed" ? "superimposed" : "dvr"}
-            title={viewMode === "superimposed" ? "Direct volume rendering + isosurface" : "Direct volume rendering"}
-            subtitle="GPU raycasting"
+            title="Direct volume rendering"
+            subtitle={viewMode === "superimposed" ? "with the isosurface inside" : "GPU raycasting"}
             tourId="dvr-panel"
           />
         }

@@ -61,6 +61,8 @@ export class QuizSession {
   private saver: AnswerSaver | null = null;
   private attemptId: string | null = null;
   private placementId = "";
+  /** The question the address named when the page opened (a reload comes back to it). */
+  private preferredQuestion: string | null = null;
   private pollTimer: ReturnType<typeof setInterval> | null = null;
   private deadlineTimer: ReturnType<typeof setTimeout> | null = null;
   private noticeId = 0;
@@ -103,6 +105,7 @@ export class QuizSession {
   async open(placementId: string, preferredQuestion: string | null = null): Promise<void> {
     const epoch = ++this.epoch;
     this.placementId = placementId;
+    this.preferredQuestion = preferredQuestion;
     this.store.setState({ quiz: initialQuizState() });
     try {
       const placement = await this.services.fetchPlacement(placementId);
@@ -126,7 +129,7 @@ export class QuizSession {
     const epoch = this.epoch;
     try {
       const started = await this.services.startAttempt(this.placementId);
-      if (epoch === this.epoch) await this.take(started, null);
+      if (epoch === this.epoch) await this.take(started, this.preferredQuestion);
     } catch (err) {
       this.notify("error", `The attempt could not be started: ${message(err)}`);
     } finally {

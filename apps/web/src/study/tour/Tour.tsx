@@ -80,7 +80,7 @@ export function Tour() {
 
   return (
     <div className="vv-tour" data-testid="tour">
-      <div className="vv-tour__backdrop" onClick={() => finish("skipped")} />
+      <div className="vv-tour__backdrop" data-dim={!box || undefined} onClick={() => finish("skipped")} />
       {box && (
         <div
           className="vv-tour__spotlight"
