@@ -1,7 +1,7 @@
 // Deadlines are the server's rule: time limit + extra time, capped by the due date, recomputed for running
 // attempts when settings or accommodations change, and an attempt past it is submitted by the server (lazily on
 // access, and by the sweep).
-import type { Accommodation, AttemptView, Placement } from "@volumevisual/quiz-schema";
+import type { Accommodation, AttemptSummary, AttemptView, Placement } from "@volumevisual/quiz-schema";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import type { Client } from "../testing/clients.ts";
 import { testCourse, type TestCourse } from "../testing/course.ts";
@@ -133,6 +133,21 @@ describe("deadlines", () => {
     const swept = await server.ctx.db().attempt.findUniqueOrThrow({ where: { id: f.id } });
     expect(swept).toMatchObject({ status: "submitted", submitReason: "deadline" });
     expect((await server.ctx.db().attempt.findUniqueOrThrow({ where: { id: e.id } })).status).toBe("in_progress");
+    await settings({});
+  });
+
+  it("record the player's submit at the deadline (inside the grace) as the time running out, not as the student's", async () => {
+    await settings({ timeLimitMinutes: 10 });
+    const hal = await course.member("Hal", "student");
+    const ivy = await course.member("Ivy", "student");
+    const h = (await start(hal)).attempt;
+    const i = (await start(ivy)).attempt;
+    await age(h.id, minutes(10) + 500); // the player's timer reached zero half a second ago
+    await settings({ timeLimitMinutes: 10 });
+    const atZero = await hal.call<AttemptSummary>("POST", `/api/attempts/${h.id}/submit`);
+    expect(atZero.body).toMatchObject({ status: "submitted", submitReason: "deadline" });
+    const early = await ivy.call<AttemptSummary>("POST", `/api/attempts/${i.id}/submit`);
+    expect(early.body).toMatchObject({ status: "submitted", submitReason: "student" });
     await settings({});
   });
 

@@ -36,6 +36,19 @@ function scoreAtSubmit(
   return { ...base, status: "pending", points: null, source: null, feedback: "", gradedAt: null };
 }
 
+/** How close to the deadline a student's own submit counts as the time running out (the player's timer fires at
+ * zero on its estimate of the server's clock, a round trip's uncertainty either side). */
+export const DEADLINE_SUBMIT_TOLERANCE_MS = 1000;
+
+/**
+ * Why a submit request closes an attempt, by the server's clock only: staff close it; a student's submit at the
+ * deadline (the player submits when its timer reaches zero, inside the save grace) is the time running out.
+ */
+export function submitReasonFor(staff: boolean, deadlineAt: Date | null, now: Date): SubmitReason {
+  if (staff) return "staff";
+  return deadlineAt && now.getTime() >= deadlineAt.getTime() - DEADLINE_SUBMIT_TOLERANCE_MS ? "deadline" : "student";
+}
+
 /** Returns true if this call submitted the attempt, false if it already was submitted. */
 export async function submitAttempt(db: Db, attemptId: string, reason: SubmitReason): Promise<boolean> {
   return db.$transaction(async (tx) => {

@@ -20,7 +20,7 @@ import { attemptSummary, attemptView, readAttemptFor } from "../quiz/attempts.ts
 import { releaseScores, scoreQuestion, scoresOf } from "../quiz/grading.ts";
 import { quizVersion } from "../quiz/quiz-store.ts";
 import { saveAnswer } from "../quiz/save-answer.ts";
-import { submitAttempt } from "../quiz/submit.ts";
+import { submitAttempt, submitReasonFor } from "../quiz/submit.ts";
 import { conflict } from "../http/errors.ts";
 import "./api-schemas.ts";
 
@@ -79,7 +79,8 @@ export function attemptRoutes(ctx: AppContext): Router {
     errors: [404],
     handler: async ({ auth, params }) => {
       const a = await readAttemptFor(db(), auth, params.attemptId);
-      if (a.status === "in_progress") await submitAttempt(db(), a.id, isStaff(auth) ? "staff" : "student");
+      if (a.status === "in_progress")
+        await submitAttempt(db(), a.id, submitReasonFor(isStaff(auth), a.deadlineAt, new Date()));
       return { status: 200 as const, body: attemptSummary(await readAttemptFor(db(), auth, a.id), isStaff(auth)) };
     },
   });
