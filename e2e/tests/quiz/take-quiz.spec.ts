@@ -89,6 +89,8 @@ test("a student takes the paper quiz from start to submit; every answer is in Po
   await sceneReady(page, "q18");
   await page.getByRole("radio", { name: "IR" }).check();
   await expect(page.getByRole("region", { name: "Isosurface rendering", exact: true })).toBeVisible();
+  // The isosurface is extracted and drawn (the workspace settles only then).
+  await expect(page.locator(".vv-quiz-scene")).toHaveAttribute("data-status", "ready", { timeout: 60_000 });
   await openGroup(page, "Cutting Plane");
   const zMin = page.getByRole("slider", { name: "Z min", exact: true });
   const zMax = page.getByRole("slider", { name: "Z max", exact: true });
