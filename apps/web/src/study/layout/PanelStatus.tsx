@@ -57,7 +57,7 @@ export function PanelStatus({ technique }: { technique: "dvr" | "ir" }) {
       }
       if (d.status === "building" && v.status !== "loading")
         lines.push({
-          text: `Preparing on the server: ${stageLabel(d.stage)}${d.fraction ? ` ${formatPercent(d.fraction)}` : ""}`,
+          text: `Preparing on the server: ${stageLabel(d.stage)}${d.fraction ? `, ${formatPercent(d.fraction)}` : ""}`,
           fraction: d.fraction,
         });
     }
