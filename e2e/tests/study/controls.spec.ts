@@ -3,6 +3,7 @@
 // only, the isovalue the isosurface only; the superimposed view draws the surface inside the volume.
 import { expect, test } from "../../fixtures.ts";
 import {
+  studySpec,
   DVR,
   IR,
   bothPanels,
@@ -10,15 +11,10 @@ import {
   coverage,
   openStudy,
   panel,
-  prepareDatasets,
   samePixels,
-  skipTour,
 } from "./study-page.ts";
 
-// Half-resolution panels: SwiftShader casts a quarter of the rays, and every comparison still has thousands of pixels.
-test.use({ viewport: { width: 1000, height: 720 }, deviceScaleFactor: 0.5 });
-test.beforeAll(async ({ request }) => prepareDatasets(request, ["fuel"]));
-test.beforeEach(async ({ page }) => skipTour(page));
+studySpec(["fuel"]);
 
 test("cutting removes part of the volume in both panels", async ({ page }) => {
   await openStudy(page, "/study/fuel");

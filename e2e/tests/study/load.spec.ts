@@ -2,6 +2,7 @@
 // variables, loading progress (the volume's bytes, the server's build), and no stale volume after a switch.
 import { expect, test } from "../../fixtures.ts";
 import {
+  studySpec,
   DVR,
   bothPanels,
   openStudy,
@@ -9,13 +10,10 @@ import {
   panelPixels,
   prepareDatasets,
   samePixels,
-  skipTour,
   waitReady,
 } from "./study-page.ts";
 
-test.use({ viewport: { width: 1000, height: 720 }, deviceScaleFactor: 0.5 });
-test.beforeAll(async ({ request }) => prepareDatasets(request, ["fuel", "nucleon", "neghip"]));
-test.beforeEach(async ({ page }) => skipTour(page));
+studySpec(["fuel", "nucleon", "neghip"]);
 
 test("the data set menu holds the study set, medical and scientific; /study opens its first entry", async ({
   page,

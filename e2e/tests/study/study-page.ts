@@ -3,7 +3,7 @@
 // "Save image" button (the PNG a student would download), decoded in the page.
 import { readFileSync } from "node:fs";
 import type { APIRequestContext, Locator, Page } from "@playwright/test";
-import { expect } from "../../fixtures.ts";
+import { expect, test } from "../../fixtures.ts";
 
 export const DVR = "Direct volume rendering";
 export const IR = "Isosurface rendering";
@@ -32,6 +32,16 @@ export async function prepareDatasets(request: APIRequestContext, ids: string[])
 
 export async function skipTour(page: Page): Promise<void> {
   await page.addInitScript(() => localStorage.setItem("vv.tour.v1", "done"));
+}
+
+/**
+ * The setting of a spec about the workspace: half-resolution panels (SwiftShader casts a quarter of the rays, and
+ * every comparison still has thousands of pixels), these data sets built before the first test, the tour seen.
+ */
+export function studySpec(datasets: string[]): void {
+  test.use({ viewport: { width: 1000, height: 720 }, deviceScaleFactor: 0.5 });
+  test.beforeAll(async ({ request }) => prepareDatasets(request, datasets));
+  test.beforeEach(async ({ page }) => skipTour(page));
 }
 
 export const study = (page: Page) => page.locator(".vv-study");

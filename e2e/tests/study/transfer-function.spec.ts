@@ -3,21 +3,9 @@
 // the stop around the isovalue changes the isosurface too (the paper's "normalized isovalue indexes the color
 // transfer function"), and undo brings the images back exactly.
 import { expect, test } from "../../fixtures.ts";
-import {
-  DVR,
-  IR,
-  bothPanels,
-  changedFraction,
-  openStudy,
-  panel,
-  prepareDatasets,
-  samePixels,
-  skipTour,
-} from "./study-page.ts";
+import { studySpec, DVR, IR, bothPanels, changedFraction, openStudy, panel, samePixels } from "./study-page.ts";
 
-test.use({ viewport: { width: 1000, height: 720 }, deviceScaleFactor: 0.5 });
-test.beforeAll(async ({ request }) => prepareDatasets(request, ["fuel"]));
-test.beforeEach(async ({ page }) => skipTour(page));
+studySpec(["fuel"]);
 
 test("editing opacity changes the volume rendering; recoloring changes both; undo restores them", async ({ page }) => {
   await openStudy(page, "/study/fuel");

@@ -2,11 +2,9 @@
 // Reset All brings back the data set's defaults (and the bare address), and can be undone.
 import type { Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";
-import { bothPanels, openStudy, prepareDatasets, samePixels, skipTour, waitReady } from "./study-page.ts";
+import { studySpec, bothPanels, openStudy, samePixels, waitReady } from "./study-page.ts";
 
-test.use({ viewport: { width: 1000, height: 720 }, deviceScaleFactor: 0.5 });
-test.beforeAll(async ({ request }) => prepareDatasets(request, ["fuel"]));
-test.beforeEach(async ({ page }) => skipTour(page));
+studySpec(["fuel"]);
 
 async function changeEverything(page: Page) {
   await page.getByRole("slider", { name: "Y max", exact: true }).fill("0.7");

@@ -32,9 +32,7 @@ export function QaPanel({ question }: { question: StudentQuestion }) {
       <header className="vv-qa__bar">
         <h2 id={titleId} ref={heading} tabIndex={-1} className="vv-qa__title">
           {questionLabel(question, index)}
-          <span className="vv-visually-hidden">
-            , question {index + 1} of {count}
-          </span>
+          <span className="vv-visually-hidden">{`, question ${index + 1} of ${count}`}</span>
         </h2>
         <span className="vv-qa__points">{question.points} points</span>
         <span className="vv-qa__state" data-answered={answered}>
