@@ -7,6 +7,7 @@ import { datasetRenderParams, RenderParamsSchema } from "@volumevisual/quiz-sche
 import { importVolumeFile } from "@volumevisual/volume/node";
 import { beforeAll, describe, expect, it } from "vitest";
 import { loadCatalogue, type Catalogue } from "./catalogue.ts";
+import { PAPER_QUIZ, PAPER_STUDY } from "./paper-table.ts";
 import { cataloguePaths, datasetsRoot } from "./paths.ts";
 import { renderReadme } from "./readme.ts";
 
@@ -23,36 +24,6 @@ const PUBLISHED_SHA512: Record<string, string> = {
   neghip:
     "d00f95d1f4cb1da2f3260a722059527ace73514cd57e1c31b6724d18468fd81002f5da704a0c3c7ccf06a329a975dede38cfacf13387dea9ffd8d7542cae62d0",
 };
-
-// The paper's Table 1.
-const PAPER_STUDY = [
-  "Argon Bubble",
-  "Buckyball",
-  "Climate (SALT)",
-  "Climate (TEMP)",
-  "Frog",
-  "Ionization (H)",
-  "Ionization (PD)",
-  "Northridge Earthquake",
-  "Skull",
-  "Solar Plume",
-  "Supernova",
-  "Visible Woman",
-  "Vortex",
-];
-const PAPER_QUIZ = [
-  "Atmospheric",
-  "Bonsai",
-  "Combustion (HR)",
-  "Combustion (OH)",
-  "Five Jets",
-  "Foot",
-  "Hurricane Isabel (VAPOR)",
-  "Hurricane Isabel (WSMAG)",
-  "Lobster",
-  "Tornado",
-  "UNC Brain",
-];
 
 let catalogue: Catalogue;
 beforeAll(async () => {

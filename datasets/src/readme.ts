@@ -2,33 +2,7 @@
 // `npm run datasets -- readme` rewrites it, and a test fails when it is out of date.
 import type { DatasetEntry } from "@volumevisual/quiz-schema";
 import type { Catalogue } from "./catalogue.ts";
-
-const PAPER_TABLE_1 = [
-  "Argon Bubble",
-  "Buckyball",
-  "Climate (SALT)",
-  "Climate (TEMP)",
-  "Frog",
-  "Ionization (H)",
-  "Ionization (PD)",
-  "Northridge Earthquake",
-  "Skull",
-  "Solar Plume",
-  "Supernova",
-  "Visible Woman",
-  "Vortex",
-  "Atmospheric",
-  "Bonsai",
-  "Combustion (HR)",
-  "Combustion (OH)",
-  "Five Jets",
-  "Foot",
-  "Hurricane Isabel (VAPOR)",
-  "Hurricane Isabel (WSMAG)",
-  "Lobster",
-  "Tornado",
-  "UNC Brain",
-];
+import { PAPER_TABLE_1 } from "./paper-table.ts";
 
 const RELATION: Record<string, string> = {
   same: "the paper's data",
