@@ -11,24 +11,13 @@ import vtkRenderer from "@kitware/vtk.js/Rendering/Core/Renderer";
 import vtkVolume from "@kitware/vtk.js/Rendering/Core/Volume";
 import vtkVolumeMapper from "@kitware/vtk.js/Rendering/Core/VolumeMapper";
 import vtkOpenGLRenderWindow from "@kitware/vtk.js/Rendering/OpenGL/RenderWindow";
-import { createVolume, type Volume } from "@volumevisual/volume";
+import { createVolume, voxelArray, type Volume } from "@volumevisual/volume";
 import { volumeBox } from "../src/core/camera.ts";
 import { fromQuat, multiply, translation } from "../src/core/mat4.ts";
 import { referenceStep, stepLength } from "../src/core/sampling.ts";
 import { hexToRgb } from "../src/core/transfer-table.ts";
 import { createViewer } from "../src/gl/viewer.ts";
 import { BENCH_ORIGIN, type BenchApi, type BenchGlobal, type BenchVolume } from "./protocol.ts";
-
-const ARRAYS = {
-  uint8: Uint8Array,
-  int8: Int8Array,
-  uint16: Uint16Array,
-  int16: Int16Array,
-  uint32: Uint32Array,
-  int32: Int32Array,
-  float32: Float32Array,
-  float64: Float64Array,
-} as const;
 
 let cached: { url: string; volume: Volume } | null = null;
 async function load(meta: BenchVolume): Promise<Volume> {
@@ -39,7 +28,7 @@ async function load(meta: BenchVolume): Promise<Volume> {
     spacing: meta.spacing,
     type: meta.type,
     range: meta.range,
-    data: new ARRAYS[meta.type](bytes),
+    data: voxelArray(meta.type, bytes),
   });
   cached = { url: meta.url, volume };
   return volume;

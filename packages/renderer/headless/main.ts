@@ -1,7 +1,7 @@
 // The headless harness: a page that owns one viewer and renders what the Node side asks for
 // (src/headless/headless-renderer.ts drives it through Playwright). Built by Vite into headless/dist.
 import { BufferAttribute, BufferGeometry, Camera, Mesh, Scene, WebGLRenderer } from "three";
-import { createVolume, type Volume, type VoxelArray } from "@volumevisual/volume";
+import { createVolume, voxelArray, type Volume } from "@volumevisual/volume";
 import { syntheticVolume } from "../src/synthetic/volumes.ts";
 import { supportsWebGL2 } from "../src/gl/errors.ts";
 import { createViewer, type Panel, type Viewer } from "../src/gl/viewer.ts";
@@ -22,17 +22,6 @@ let volume: Volume | null = null;
 let loseExtension: WEBGL_lose_context | null = null;
 let extractor: IsosurfaceExtractor | null = null;
 let extractorVolume: Volume | null = null;
-
-const ARRAYS = {
-  uint8: Uint8Array,
-  int8: Int8Array,
-  uint16: Uint16Array,
-  int16: Int16Array,
-  uint32: Uint32Array,
-  int32: Int32Array,
-  float32: Float32Array,
-  float64: Float64Array,
-} as const;
 
 async function fetchBytes(path: string): Promise<ArrayBuffer> {
   const response = await fetch(HARNESS_ORIGIN + path);
@@ -183,7 +172,7 @@ const api: HarnessApi = {
 
   async loadVolume(meta) {
     const bytes = await fetchBytes(meta.url);
-    const data = new ARRAYS[meta.type](bytes) as VoxelArray;
+    const data = voxelArray(meta.type, bytes);
     volume = createVolume({ ...meta, data });
     need().setVolume(volume);
     const encoding = need().volumeEncoding!;

@@ -3,7 +3,7 @@
 
 // The shared in-memory volume.
 export type { Vec3, Volume, VoxelArray, VoxelType } from "./volume.ts";
-export { BYTES_PER_VOXEL, VOXEL_TYPES, createVolume, valueRange, voxelCount } from "./volume.ts";
+export { BYTES_PER_VOXEL, VOXEL_TYPES, createVolume, valueRange, voxelArray, voxelCount } from "./volume.ts";
 
 // Typed errors: `code` is one of VOLUME_ERROR_CODES, `message` says what is wrong ("NRRD: sizes ... need ...").
 export type { VolumeErrorCode } from "./errors.ts";

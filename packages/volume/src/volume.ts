@@ -35,6 +35,23 @@ export const BYTES_PER_VOXEL: Record<VoxelType, number> = {
   float64: 8,
 };
 
+const VOXEL_ARRAYS = {
+  uint8: Uint8Array,
+  int8: Int8Array,
+  uint16: Uint16Array,
+  int16: Int16Array,
+  uint32: Uint32Array,
+  int32: Int32Array,
+  float32: Float32Array,
+  float64: Float64Array,
+} as const;
+
+/** A typed array of `type`: `count` zeroed voxels, or a view of `buffer`'s bytes in the host's byte order. */
+export function voxelArray(type: VoxelType, countOrBuffer: number | ArrayBuffer): VoxelArray {
+  const Array = VOXEL_ARRAYS[type];
+  return typeof countOrBuffer === "number" ? new Array(countOrBuffer) : new Array(countOrBuffer);
+}
+
 export function voxelCount(dims: Vec3): number {
   return dims[0] * dims[1] * dims[2];
 }

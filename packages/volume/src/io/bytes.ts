@@ -1,26 +1,15 @@
 // Byte-level helpers shared by the importers: typed arrays from a byte range in either byte order, header text,
 // ASCII number lists, and the size limit every importer checks before it allocates.
 import { VolumeError } from "../errors.ts";
-import { BYTES_PER_VOXEL, type VoxelArray, type VoxelType } from "../volume.ts";
+import { BYTES_PER_VOXEL, voxelArray, type VoxelArray, type VoxelType } from "../volume.ts";
 
 export const HOST_LITTLE_ENDIAN = new Uint8Array(new Uint16Array([1]).buffer)[0] === 1;
 
 /** The default ceiling on a volume's voxel bytes: a browser tab cannot hold much more than this comfortably. */
 export const DEFAULT_MAX_BYTES = 2 ** 31;
 
-const CONSTRUCTORS = {
-  uint8: Uint8Array,
-  int8: Int8Array,
-  uint16: Uint16Array,
-  int16: Int16Array,
-  uint32: Uint32Array,
-  int32: Int32Array,
-  float32: Float32Array,
-  float64: Float64Array,
-} as const;
-
 export function allocateVoxels(type: VoxelType, count: number): VoxelArray {
-  return new CONSTRUCTORS[type](count);
+  return voxelArray(type, count);
 }
 
 /** Throws `too_large` when `count` voxels of `type` exceed `maxBytes` (or are not a sane count at all). */

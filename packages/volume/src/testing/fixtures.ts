@@ -3,23 +3,12 @@
 import { encodeBase64 } from "../io/base64.ts";
 import { HOST_LITTLE_ENDIAN, swapBytes } from "../io/bytes.ts";
 import { deflate } from "../io/compression.ts";
-import { BYTES_PER_VOXEL, createVolume, type Vec3, type Volume, type VoxelType } from "../volume.ts";
-
-const CTORS = {
-  uint8: Uint8Array,
-  int8: Int8Array,
-  uint16: Uint16Array,
-  int16: Int16Array,
-  uint32: Uint32Array,
-  int32: Int32Array,
-  float32: Float32Array,
-  float64: Float64Array,
-} as const;
+import { BYTES_PER_VOXEL, createVolume, voxelArray, type Vec3, type Volume, type VoxelType } from "../volume.ts";
 
 /** A deterministic volume whose values span the type (negative for signed types, fractional for floats). */
 export function sampleVolume(type: VoxelType, dims: Vec3 = [5, 4, 3], spacing: Vec3 = [0.5, 1, 2]): Volume {
   const n = dims[0] * dims[1] * dims[2];
-  const data = new CTORS[type](n);
+  const data = voxelArray(type, n);
   const big = {
     uint8: 255,
     int8: 127,
