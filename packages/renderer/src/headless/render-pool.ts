@@ -2,17 +2,12 @@
 // at most `pages` renders at once, at most `maxQueue` waiting (beyond that render() rejects with `busy` at once, so
 // a flood of requests cannot pile up), the browser started on first use and closed after `idleMs` without work.
 import type { Browser } from "playwright-core";
-import type { RenderParams } from "@volumevisual/quiz-schema";
 import type { Volume } from "@volumevisual/volume";
-import type { HeadlessMode } from "../../headless/protocol.ts";
-import type { ReferenceImage as PixelImage } from "../reference/dvr.ts";
 import {
   RenderError,
   createHeadlessRenderer,
   launchRenderBrowser,
   type HeadlessRenderer,
-  type RenderCallOptions,
-  type RenderSource,
 } from "./headless-renderer.ts";
 
 export interface RenderPoolOptions {
@@ -33,18 +28,10 @@ export class RenderBusyError extends Error {
   readonly code = "busy";
 }
 
-export interface RenderPool {
-  render(params: RenderParams, source: RenderSource, mode: HeadlessMode, options?: RenderCallOptions): Promise<Buffer>;
-  /** Raw pixels per panel (for SSIM in the grader), with the same queueing. */
-  renderImages(
-    params: RenderParams,
-    source: RenderSource,
-    mode: HeadlessMode,
-    options?: RenderCallOptions,
-  ): Promise<PixelImage[]>;
+/** A headless renderer's calls (`renderImages` gives the grader raw pixels for SSIM), queued over a few browsers. */
+export interface RenderPool extends Pick<HeadlessRenderer, "render" | "renderImages" | "close"> {
   /** Renders running and waiting now. */
   readonly load: { running: number; waiting: number };
-  close(): Promise<void>;
 }
 
 export function createRenderPool(options: RenderPoolOptions = {}): RenderPool {
