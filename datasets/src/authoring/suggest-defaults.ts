@@ -2,6 +2,7 @@
 // background and ramps opacity over the rest of the histogram, an isovalue at the most representative isosurface
 // (the similarity map's first pick), a three-quarter view and the shared default lighting. Meant to be edited.
 import { DEFAULT_LIGHTING, type DatasetDefaults } from "@volumevisual/quiz-schema";
+import { multiplyQuat, quatFromAxisAngle } from "@volumevisual/renderer/core";
 import { computeSimilarityMap, histogram, type SimilarityRunner, type Volume } from "@volumevisual/volume";
 
 const SCIENTIFIC = ["#3b4cc0", "#7da0f9", "#c9d7f0", "#f6c6ad", "#e7745b", "#b40426"];
@@ -67,7 +68,10 @@ export async function suggestDefaults(
   ].filter((n, i, all) => i === 0 || n.value > all[i - 1]!.value);
   const isovalue = min + inner * (max - min);
   // 20 degrees about x (top towards the viewer), then -30 about y: a three-quarter view from slightly above.
-  const rotation = multiply(axisAngle([0, 1, 0], -30), axisAngle([1, 0, 0], 20));
+  // Turned 30 degrees about y after tilting 20 degrees about x: the three-quarter view the paper's figures use.
+  const degree = Math.PI / 180;
+  const turn = multiplyQuat(quatFromAxisAngle([0, 1, 0], -30 * degree), quatFromAxisAngle([1, 0, 0], 20 * degree));
+  const rotation = turn.map((v) => Number(v.toFixed(6))) as [number, number, number, number];
   return {
     transferFunction: { colorNodes, opacityNodes },
     view: { rotation, translateX: 0, translateY: 0, scale: 1.4, projection: "perspective" },
@@ -76,23 +80,4 @@ export async function suggestDefaults(
     isovalue: Number(isovalue.toPrecision(6)),
     background: "#ffffff",
   };
-}
-
-type Quat = [number, number, number, number];
-
-function axisAngle(axis: [number, number, number], degrees: number): Quat {
-  const h = (degrees * Math.PI) / 360;
-  return [axis[0] * Math.sin(h), axis[1] * Math.sin(h), axis[2] * Math.sin(h), Math.cos(h)];
-}
-
-/** Hamilton product a * b ([x, y, z, w]): b applied first, then a. */
-function multiply(a: Quat, b: Quat): Quat {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ].map((v) => Number(v.toFixed(6))) as Quat;
 }
