@@ -57,8 +57,8 @@ export { renderSuperimposedReference } from "./reference/superimposed.ts";
 export type { IsoMesh } from "./core/iso-mesh.ts";
 
 // Image comparison.
-export type { ImageComparison, RgbaImage } from "./image/ssim.ts";
-export { compareImages, ssimChannel } from "./image/ssim.ts";
+export type { ImageComparison, RgbaImage, SsimMap, SsimWindow } from "./image/ssim.ts";
+export { SSIM_WINDOW, compareImages, ssimChannel, ssimMap } from "./image/ssim.ts";
 
 // Volumes made in code.
 export type { SyntheticKind, SyntheticOptions } from "./synthetic/volumes.ts";

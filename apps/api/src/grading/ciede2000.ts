@@ -1,6 +1,7 @@
-// Color difference for rubric criteria: sRGB -> CIELAB (D65) and the CIEDE2000 formula as written out by Sharma,
-// Wu and Dalal, "The CIEDE2000 color-difference formula: implementation notes, supplementary test data, and
-// mathematical observations" (Color Research & Application 30(1), 2005), equations (1)-(22).
+// Color difference for rubric criteria and the difference image: sRGB -> CIELAB (D65) and CIEDE2000 as written
+// out by Sharma, Wu and Dalal, "The CIEDE2000 color-difference formula: implementation notes, supplementary test
+// data, and mathematical observations" (Color Research & Application 30(1), 2005), equations (1)-(22).
+import { differenceCiede2000 } from "culori";
 
 export type Lab = readonly [number, number, number];
 
@@ -25,55 +26,12 @@ export function hexToLab(hex: string): Lab {
   return srgbToLab([((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255]);
 }
 
-const deg = (rad: number) => (rad * 180) / Math.PI;
-const rad = (d: number) => (d * Math.PI) / 180;
+// The formula is culori's, a maintained library (ciede2000.test.ts holds it to Sharma's 34 pairs). The sRGB -> Lab
+// conversion above stays ours: culori's lab65 derives its matrix from the primaries' chromaticities (CSS Color
+// 4), which moves a and b of the saturated primaries up to 0.008 from the values ciede2000.test.ts expects.
+const deltaE00 = differenceCiede2000();
 
 /** CIEDE2000 ΔE00 with kL = kC = kH = 1. */
 export function ciede2000([L1, a1, b1]: Lab, [L2, a2, b2]: Lab): number {
-  const C1 = Math.hypot(a1, b1);
-  const C2 = Math.hypot(a2, b2);
-  const Cbar7 = ((C1 + C2) / 2) ** 7;
-  const G = 0.5 * (1 - Math.sqrt(Cbar7 / (Cbar7 + 25 ** 7)));
-  const a1p = (1 + G) * a1;
-  const a2p = (1 + G) * a2;
-  const C1p = Math.hypot(a1p, b1);
-  const C2p = Math.hypot(a2p, b2);
-  const hue = (b: number, ap: number) => (b === 0 && ap === 0 ? 0 : (deg(Math.atan2(b, ap)) + 360) % 360);
-  const h1p = hue(b1, a1p);
-  const h2p = hue(b2, a2p);
-
-  const dLp = L2 - L1;
-  const dCp = C2p - C1p;
-  let dhp = 0;
-  if (C1p * C2p !== 0) {
-    dhp = h2p - h1p;
-    if (dhp > 180) dhp -= 360;
-    else if (dhp < -180) dhp += 360;
-  }
-  const dHp = 2 * Math.sqrt(C1p * C2p) * Math.sin(rad(dhp / 2));
-
-  const Lbarp = (L1 + L2) / 2;
-  const Cbarp = (C1p + C2p) / 2;
-  let hbarp = h1p + h2p;
-  if (C1p * C2p !== 0) {
-    if (Math.abs(h1p - h2p) <= 180) hbarp = (h1p + h2p) / 2;
-    else hbarp = h1p + h2p < 360 ? (h1p + h2p + 360) / 2 : (h1p + h2p - 360) / 2;
-  }
-  const T =
-    1 -
-    0.17 * Math.cos(rad(hbarp - 30)) +
-    0.24 * Math.cos(rad(2 * hbarp)) +
-    0.32 * Math.cos(rad(3 * hbarp + 6)) -
-    0.2 * Math.cos(rad(4 * hbarp - 63));
-  const dTheta = 30 * Math.exp(-(((hbarp - 275) / 25) ** 2));
-  const Cbarp7 = Cbarp ** 7;
-  const RC = 2 * Math.sqrt(Cbarp7 / (Cbarp7 + 25 ** 7));
-  const SL = 1 + (0.015 * (Lbarp - 50) ** 2) / Math.sqrt(20 + (Lbarp - 50) ** 2);
-  const SC = 1 + 0.045 * Cbarp;
-  const SH = 1 + 0.015 * Cbarp * T;
-  const RT = -Math.sin(rad(2 * dTheta)) * RC;
-  const l = dLp / SL;
-  const c = dCp / SC;
-  const h = dHp / SH;
-  return Math.sqrt(l * l + c * c + h * h + RT * c * h);
+  return deltaE00({ mode: "lab65", l: L1, a: a1, b: b1 }, { mode: "lab65", l: L2, a: a2, b: b2 });
 }

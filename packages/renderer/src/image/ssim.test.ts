@@ -1,7 +1,8 @@
 import { describe, expect, it } from "vitest";
-import { compareImages, ssimChannel, type RgbaImage } from "./ssim.ts";
+import { SSIM_WINDOW, compareImages, ssimChannel, ssimMap, type RgbaImage } from "./ssim.ts";
 
-// Known values from scikit-image 0.26 on the same integer images:
+// Known values from scikit-image 0.26 on the same integer images (`python3 scripts/ssim-reference.py --grids`
+// prints them again):
 //   structural_similarity(a, b, gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=255)
 // with, on a 40 x 31 grid (x across, y down):
 //   a  = (x*37 + y*91 + ((x*y) % 17) * 13) % 256
@@ -22,14 +23,32 @@ function image(f: (x: number, y: number) => number): RgbaImage {
 const a0 = (x: number, y: number) => (x * 37 + y * 91 + ((x * y) % 17) * 13) % 256;
 const a = image(a0);
 const clip = (v: number) => Math.min(255, Math.max(0, v));
+const CASES: [RgbaImage, number][] = [
+  [image((x, y) => clip(a0(x, y) + ((x * 7 + y * 3) % 11) * 5 - 25)), 0.9779679475244698],
+  [image((x, y) => Math.floor(clip(255 - a0(x, y) * 0.5))), -0.7183538441721125],
+  [image((x, y) => (x * 5 + y * 9) % 256), 0.015109045811607906],
+];
 
 describe("SSIM", () => {
-  it.each([
-    ["b1", image((x, y) => clip(a0(x, y) + ((x * 7 + y * 3) % 11) * 5 - 25)), 0.9779679475244698],
-    ["b2", image((x, y) => Math.floor(clip(255 - a0(x, y) * 0.5))), -0.7183538441721125],
-    ["b3", image((x, y) => (x * 5 + y * 9) % 256), 0.015109045811607906],
-  ])("matches scikit-image on %s", (_name, b, expected) => {
-    expect(ssimChannel(a, b, 0)).toBeCloseTo(expected, 10);
+  it.each(CASES.map(([b, expected], i) => [`b${i + 1}`, b, expected] as const))(
+    "matches scikit-image on %s",
+    (_name, b, expected) => {
+      expect(ssimChannel(a, b, 0)).toBeCloseTo(expected, 10);
+    },
+  );
+
+  it("misses them by far more than that with sigma 1 instead of 1.5, so the comparison can fail", () => {
+    for (const [b, expected] of CASES)
+      expect(Math.abs(ssimChannel(a, b, 0, { radius: 5, sigma: 1 }) - expected)).toBeGreaterThan(1e-3);
+  });
+
+  it("maps one value per window that fits, whose mean is the SSIM", () => {
+    const b = image((x, y) => (x * 5 + y * 9) % 256);
+    const map = ssimMap(a, b, 0);
+    expect([map.width, map.height, map.radius]).toEqual([W - 10, H - 10, SSIM_WINDOW.radius]);
+    expect(map.values.length).toBe((W - 10) * (H - 10));
+    expect(map.values.reduce((s, v) => s + v, 0) / map.values.length).toBeCloseTo(ssimChannel(a, b, 0), 14);
+    expect(ssimMap(b, a, 0).values).toEqual(map.values);
   });
 
   it("is 1 for identical images and symmetric", () => {
@@ -51,5 +70,6 @@ describe("SSIM", () => {
     expect(() => ssimChannel(a, { width: 10, height: 10, pixels: new Uint8Array(400) }, 0)).toThrow(/differ in size/);
     const tiny = { width: 10, height: 10, pixels: new Uint8Array(400) };
     expect(() => ssimChannel(tiny, tiny, 0)).toThrow(/at least 11x11/);
+    expect(() => ssimChannel(a, a, 0, { radius: 2.5, sigma: 1 })).toThrow(/bad SSIM window/);
   });
 });

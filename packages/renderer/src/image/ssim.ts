@@ -1,7 +1,9 @@
 // Structural similarity (Wang, Bovik, Sheikh, Simoncelli 2004, "Image quality assessment: from error visibility
 // to structural similarity"): an 11x11 Gaussian window with sigma 1.5, K1 = 0.01, K2 = 0.03, L = 255, over the
 // windows that fit inside the image ("valid"), per color channel. ssim.test.ts checks it against scikit-image's
-// structural_similarity(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=255).
+// structural_similarity(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=255) on
+// grids made in code; apps/api/src/grading/similarity.test.ts does on rendering-like PNGs, with values that
+// scripts/ssim-reference.py computes (the fixtures live in the app, which may import this package, not back).
 
 export interface RgbaImage {
   readonly width: number;
@@ -10,26 +12,36 @@ export interface RgbaImage {
   readonly pixels: ArrayLike<number>;
 }
 
-const RADIUS = 5;
-const SIGMA = 1.5;
+/** The Gaussian window: weights exp(-d^2 / (2 sigma^2)) over -radius..radius on each axis, normalized. */
+export interface SsimWindow {
+  readonly radius: number;
+  readonly sigma: number;
+}
+
+/** Wang et al.'s window, and scikit-image's with gaussian_weights=True, sigma=1.5 (truncate 3.5: radius 5). */
+export const SSIM_WINDOW: SsimWindow = { radius: 5, sigma: 1.5 };
+
 const C1 = (0.01 * 255) ** 2;
 const C2 = (0.03 * 255) ** 2;
 
-const KERNEL = (() => {
-  const k = Array.from({ length: 2 * RADIUS + 1 }, (_, i) => Math.exp(-((i - RADIUS) ** 2) / (2 * SIGMA * SIGMA)));
+function gaussianKernel({ radius, sigma }: SsimWindow): Float64Array {
+  if (!Number.isInteger(radius) || radius < 1 || !(sigma > 0))
+    throw new RangeError(`bad SSIM window: radius ${radius}, sigma ${sigma}`);
+  const k = Array.from({ length: 2 * radius + 1 }, (_, i) => Math.exp(-((i - radius) ** 2) / (2 * sigma * sigma)));
   const sum = k.reduce((a, b) => a + b, 0);
   return Float64Array.from(k, (v) => v / sum);
-})();
+}
 
-/** Separable Gaussian filter over the valid region: (w - 10) x (h - 10) values. */
-function blur(src: Float64Array, w: number, h: number): Float64Array {
-  const ow = w - 2 * RADIUS;
-  const oh = h - 2 * RADIUS;
+/** Separable filter over the valid region: (w - 2r) x (h - 2r) values. */
+function blur(src: Float64Array, w: number, h: number, kernel: Float64Array): Float64Array {
+  const r = (kernel.length - 1) / 2;
+  const ow = w - 2 * r;
+  const oh = h - 2 * r;
   const tmp = new Float64Array(ow * h);
   for (let y = 0; y < h; y++) {
     for (let x = 0; x < ow; x++) {
       let s = 0;
-      for (let k = 0; k <= 2 * RADIUS; k++) s += KERNEL[k]! * src[y * w + x + k]!;
+      for (let k = 0; k <= 2 * r; k++) s += kernel[k]! * src[y * w + x + k]!;
       tmp[y * ow + x] = s;
     }
   }
@@ -37,19 +49,33 @@ function blur(src: Float64Array, w: number, h: number): Float64Array {
   for (let y = 0; y < oh; y++) {
     for (let x = 0; x < ow; x++) {
       let s = 0;
-      for (let k = 0; k <= 2 * RADIUS; k++) s += KERNEL[k]! * tmp[(y + k) * ow + x]!;
+      for (let k = 0; k <= 2 * r; k++) s += kernel[k]! * tmp[(y + k) * ow + x]!;
       out[y * ow + x] = s;
     }
   }
   return out;
 }
 
-/** Mean SSIM of one channel of two images of the same size. */
-export function ssimChannel(a: RgbaImage, b: RgbaImage, channel: 0 | 1 | 2 | 3): number {
+/** SSIM per window, for the windows that fit inside the image. */
+export interface SsimMap {
+  /** width - 2 * radius of the image. */
+  readonly width: number;
+  /** height - 2 * radius of the image. */
+  readonly height: number;
+  readonly radius: number;
+  /** Rows from the top; the value at (x, y) is the window centered on image pixel (x + radius, y + radius). */
+  readonly values: Float64Array;
+}
+
+/** The SSIM map of one channel of two images of the same size. */
+export function ssimMap(a: RgbaImage, b: RgbaImage, channel: 0 | 1 | 2 | 3, window = SSIM_WINDOW): SsimMap {
   const { width: w, height: h } = a;
+  const { radius } = window;
+  const side = 2 * radius + 1;
   if (b.width !== w || b.height !== h)
     throw new RangeError(`images differ in size: ${w}x${h} and ${b.width}x${b.height}`);
-  if (w <= 2 * RADIUS || h <= 2 * RADIUS) throw new RangeError(`SSIM needs images of at least 11x11, not ${w}x${h}`);
+  const kernel = gaussianKernel(window);
+  if (w < side || h < side) throw new RangeError(`SSIM needs images of at least ${side}x${side}, not ${w}x${h}`);
   const n = w * h;
   const x = new Float64Array(n);
   const y = new Float64Array(n);
@@ -65,23 +91,31 @@ export function ssimChannel(a: RgbaImage, b: RgbaImage, channel: 0 | 1 | 2 | 3):
     yy[i] = q * q;
     xy[i] = p * q;
   }
-  const [mx, my, sxx, syy, sxy] = [x, y, xx, yy, xy].map((c) => blur(c, w, h)) as [
+  const [mx, my, sxx, syy, sxy] = [x, y, xx, yy, xy].map((c) => blur(c, w, h, kernel)) as [
     Float64Array,
     Float64Array,
     Float64Array,
     Float64Array,
     Float64Array,
   ];
-  let sum = 0;
+  const values = new Float64Array(mx.length);
   for (let i = 0; i < mx.length; i++) {
     const ux = mx[i]!;
     const uy = my[i]!;
     const vx = sxx[i]! - ux * ux;
     const vy = syy[i]! - uy * uy;
     const cxy = sxy[i]! - ux * uy;
-    sum += ((2 * ux * uy + C1) * (2 * cxy + C2)) / ((ux * ux + uy * uy + C1) * (vx + vy + C2));
+    values[i] = ((2 * ux * uy + C1) * (2 * cxy + C2)) / ((ux * ux + uy * uy + C1) * (vx + vy + C2));
   }
-  return sum / mx.length;
+  return { width: w - 2 * radius, height: h - 2 * radius, radius, values };
+}
+
+/** Mean SSIM of one channel of two images of the same size. */
+export function ssimChannel(a: RgbaImage, b: RgbaImage, channel: 0 | 1 | 2 | 3, window = SSIM_WINDOW): number {
+  const { values } = ssimMap(a, b, channel, window);
+  let sum = 0;
+  for (const v of values) sum += v;
+  return sum / values.length;
 }
 
 export interface ImageComparison {

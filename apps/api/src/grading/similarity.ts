@@ -1,0 +1,150 @@
+// Image similarity for the `image-ssim` criterion: SSIM (packages/renderer/src/image/ssim.ts) averaged only over
+// the windows that see the object. A rendering is mostly background, and SSIM over the whole panel rewards an
+// empty image for the background it gets right. similarity.test.ts holds this to scikit-image's SSIM maps on the
+// PNGs in fixtures/ssim/ (scripts/ssim-reference.py computes the expected values independently).
+import { SSIM_WINDOW, ssimMap, type RgbaImage } from "@volumevisual/renderer/core";
+
+export type Rgb = readonly [number, number, number];
+
+/** Levels (of 255) by which a pixel must differ from the background in some channel to cover it. */
+export const DEFAULT_COVERAGE_THRESHOLD = 8;
+
+export interface CoverageOptions {
+  /** The question's background color, 8-bit levels. */
+  background: Rgb;
+  /** A pixel covers the background when some channel differs from it by more than this (default 8 levels). */
+  threshold?: number;
+}
+
+export interface ImageSimilarityResult {
+  /**
+   * Mean SSIM over the counted windows, RGB channels averaged. 1 when neither image covers anything (two
+   * identical backgrounds); 0 when only one does (an object against nothing at all).
+   */
+  score: number;
+  /** Mean SSIM over every window, as scikit-image's structural_similarity reports it. */
+  plainSsim: number;
+  /** The fraction of the windows counted in `score`. */
+  coverage: number;
+  /** The fraction of pixels that cover the background, in each image. */
+  studentCovered: number;
+  referenceCovered: number;
+}
+
+/** 1 where a pixel covers the background, row-major. */
+export function coverageMask(
+  image: RgbaImage,
+  { background, threshold = DEFAULT_COVERAGE_THRESHOLD }: CoverageOptions,
+): Uint8Array {
+  const n = image.width * image.height;
+  const mask = new Uint8Array(n);
+  for (let i = 0; i < n; i++) {
+    for (let c = 0; c < 3; c++) {
+      if (Math.abs(image.pixels[i * 4 + c]! - background[c]!) > threshold) {
+        mask[i] = 1;
+        break;
+      }
+    }
+  }
+  return mask;
+}
+
+function fraction(mask: Uint8Array): number {
+  let sum = 0;
+  for (const v of mask) sum += v;
+  return sum / mask.length;
+}
+
+export function imageSimilarity(
+  student: RgbaImage,
+  reference: RgbaImage,
+  options: CoverageOptions,
+): ImageSimilarityResult {
+  const maps = ([0, 1, 2] as const).map((c) => ssimMap(student, reference, c).values);
+  const { width: w, height: h } = reference;
+  const side = 2 * SSIM_WINDOW.radius + 1;
+  const mw = w - side + 1;
+  const mh = h - side + 1;
+  const studentMask = coverageMask(student, options);
+  const referenceMask = coverageMask(reference, options);
+
+  // A window counts when any pixel of its footprint is covered in either image: its SSIM depends on every one of
+  // them, so a window is left out only when it sees background alone in both images, where SSIM says nothing
+  // about the object. This is generous at the silhouette, where a missing or extra edge shows. Footprint sums
+  // come from a summed-area table of the union.
+  const sat = new Int32Array((w + 1) * (h + 1));
+  for (let y = 0; y < h; y++) {
+    let row = 0;
+    for (let x = 0; x < w; x++) {
+      row += studentMask[y * w + x]! | referenceMask[y * w + x]!;
+      sat[(y + 1) * (w + 1) + x + 1] = sat[y * (w + 1) + x + 1]! + row;
+    }
+  }
+  const at = (x: number, y: number) => sat[y * (w + 1) + x]!;
+  let all = 0;
+  let counted = 0;
+  let sum = 0;
+  for (let y = 0; y < mh; y++) {
+    for (let x = 0; x < mw; x++) {
+      const i = y * mw + x;
+      const s = (maps[0]![i]! + maps[1]![i]! + maps[2]![i]!) / 3;
+      all += s;
+      if (at(x + side, y + side) - at(x, y + side) - at(x + side, y) + at(x, y) > 0) {
+        counted++;
+        sum += s;
+      }
+    }
+  }
+
+  const studentCovered = fraction(studentMask);
+  const referenceCovered = fraction(referenceMask);
+  // Only one image covering anything scores 0 outright: SSIM's luminance term saturates near white and its
+  // structure term stays high where the other image has little contrast, so by its windows alone an empty image
+  // scores 0.89 against a flat light-gray disc on white.
+  const score =
+    studentCovered === 0 && referenceCovered === 0
+      ? 1
+      : studentCovered === 0 || referenceCovered === 0
+        ? 0
+        : sum / counted;
+  return { score, plainSsim: all / (mw * mh), coverage: counted / (mw * mh), studentCovered, referenceCovered };
+}
+
+/**
+ * The side, in pixels, at which the grader compares renders. SSIM's 11-pixel windows at the render size (256)
+ * punish the slips of a careful student: a view turned 3 degrees moves the silhouette of a 256-pixel bonsai by
+ * about 5 pixels and drops its SSIM to 0.45. Averaged down to 64 pixels the same slip moves it by about one pixel
+ * (SSIM 0.9), while a wrong transfer function, a fogged volume or a random view still scores low (validity suite,
+ * grading/validity.int.test.ts). A fixed comparison size also makes the score independent of GRADER_RENDER_SIZE.
+ */
+export const COMPARE_SIZE = 64;
+
+/** Averages `factor` x `factor` blocks of pixels (a box filter), dropping any remainder at the edges. */
+export function downsample(image: RgbaImage, factor: number): RgbaImage {
+  if (factor <= 1) return image;
+  const w = Math.floor(image.width / factor);
+  const h = Math.floor(image.height / factor);
+  const out = new Uint8ClampedArray(w * h * 4);
+  const area = factor * factor;
+  for (let y = 0; y < h; y++)
+    for (let x = 0; x < w; x++)
+      for (let c = 0; c < 4; c++) {
+        let sum = 0;
+        for (let j = 0; j < factor; j++) {
+          const row = ((y * factor + j) * image.width + x * factor) * 4 + c;
+          for (let i = 0; i < factor; i++) sum += image.pixels[row + i * 4]!;
+        }
+        out[(y * w + x) * 4 + c] = Math.round(sum / area);
+      }
+  return { width: w, height: h, pixels: out };
+}
+
+/** The `image-ssim` criterion's measure: `imageSimilarity` of the two renders averaged down to COMPARE_SIZE. */
+export function gradingSimilarity(
+  student: RgbaImage,
+  reference: RgbaImage,
+  options: CoverageOptions,
+): ImageSimilarityResult {
+  const factor = Math.max(1, Math.floor(reference.width / COMPARE_SIZE));
+  return imageSimilarity(downsample(student, factor), downsample(reference, factor), options);
+}
