@@ -168,13 +168,14 @@ questions:
     points: 100
     prompt: |
       The basin (the pot) of the bonsai is already shown in the rendering. Use the transfer function editor to show
-      the leaves and the branches as well.
+      the leaves and the branches as well. The image below shows one way it can look.
     authorNote: |
       Paper data set (Bonsai, same CT scan; ours is the original 256³ uint8). The initial transfer function keeps
       only the paper tool's opacity peak on the pot (0.71-0.85); the reference adds the paper's own peaks for the
       leaves (0.14-0.26) and the branches (0.37-0.51). Values checked on our volume: above the pot (y > 0.3),
       0.15-0.3 are the leaves, 0.3-0.55 the trunk and branches; values above 0.6 occur only in the pot (y < 0.29).
-    referenceImage: none
+      The reference image is shown, since part of the grade compares the student's rendering with it.
+    referenceImage: dvr
     scene:
       dataset: { id: bonsai }
       panel: dvr
@@ -251,16 +252,16 @@ questions:
       criteria:
         - id: leaves
           kind: tf-opacity
-          label: "The leaves are shown (opacity at values 0.16-0.24)"
-          points: 35
+          label: "The leaves are shown"
+          points: 25
           from: 0.16
           to: 0.24
           statistic: max
           min: 0.15
         - id: branches
           kind: tf-opacity
-          label: "The branches are shown (opacity at values 0.38-0.50)"
-          points: 35
+          label: "The branches are shown"
+          points: 25
           from: 0.38
           to: 0.5
           statistic: max
@@ -273,21 +274,13 @@ questions:
           to: 0.84
           statistic: max
           min: 0.12
-        - id: air
-          kind: tf-opacity
-          label: "Air and scanner noise stay transparent (values below 0.1)"
-          points: 5
-          from: 0
-          to: 0.1
-          statistic: max
-          max: 0.05
         - id: image
           kind: image-ssim
           label: "The rendering resembles the reference"
-          points: 20
+          points: 45
           mode: dvr
-          fullCreditAt: 0.85
-          zeroCreditAt: 0.5
+          fullCreditAt: 0.75
+          zeroCreditAt: 0.45
     explanation: |
       In the bonsai CT, leaves have low densities (about 0.14-0.26 of the range), the trunk and branches are denser
       (about 0.37-0.51), and the pot is densest. Each needs its own opacity peak; a peak also on the lowest values
@@ -398,7 +391,7 @@ questions:
           max: 1.8
         - id: skin
           kind: tf-color
-          label: "A natural skin color (at the skin's value, 0.38)"
+          label: "A natural skin color"
           points: 20
           value: 0.38
           target: "#e0ac8a"
@@ -406,7 +399,7 @@ questions:
           zeroCreditDeltaE: 35
         - id: brain
           kind: tf-color
-          label: "A natural brain color (at the brain's value, 0.47)"
+          label: "A natural brain color"
           points: 20
           value: 0.47
           target: "#d9a5a5"
@@ -517,48 +510,48 @@ questions:
       background: "#ffffff"
     rubric:
       criteria:
-        - { id: lighting, kind: lighting-on, label: "Lighting is on", points: 15 }
+        - { id: lighting, kind: lighting-on, label: "Lighting is on", points: 20 }
         - id: sampling
           kind: parameter-range
-          label: "A sampling rate of at least 2, like the reference"
+          label: "A sampling rate like the reference's"
           points: 20
           parameter: samplingRate
           min: 2
         - id: ambient
           kind: parameter-range
-          label: "Low ambient light (0.05-0.35)"
+          label: "Little ambient light, like the reference"
           points: 10
           parameter: lighting.ambient
           min: 0.05
           max: 0.35
         - id: diffuse
           kind: parameter-range
-          label: "Strong diffuse light (0.7-1)"
+          label: "Strong diffuse light, like the reference"
           points: 10
           parameter: lighting.diffuse
           min: 0.7
           max: 1
         - id: specular
           kind: parameter-range
-          label: "Clear specular highlights (0.45-0.95)"
+          label: "Clear specular highlights, like the reference"
           points: 10
           parameter: lighting.specular
           min: 0.45
           max: 0.95
         - id: shininess
           kind: parameter-range
-          label: "Highlights about as sharp as the reference (shininess 24-96)"
-          points: 5
+          label: "Highlights about as sharp as the reference's"
+          points: 10
           parameter: lighting.shininess
           min: 24
           max: 96
         - id: image
           kind: image-ssim
           label: "The rendering resembles the reference"
-          points: 30
+          points: 20
           mode: dvr
-          fullCreditAt: 0.9
-          zeroCreditAt: 0.6
+          fullCreditAt: 0.97
+          zeroCreditAt: 0.85
     explanation: |
       The reference uses lighting with little ambient, strong diffuse and clear specular light, and three samples
       per reference step, which removes the banding of the coarse initial sampling.
@@ -708,20 +701,12 @@ questions:
       criteria:
         - id: peak
           kind: tf-opacity
-          label: "The isosurface's value (0.527) is opaque"
+          label: "The isosurface's value is opaque"
           points: 25
           from: 0.51
           to: 0.545
           statistic: max
           min: 0.3
-        - id: below
-          kind: tf-opacity
-          label: "Lower values are transparent"
-          points: 15
-          from: 0
-          to: 0.45
-          statistic: max
-          max: 0.05
         - id: above
           kind: tf-opacity
           label: "Higher values are transparent"
@@ -741,7 +726,7 @@ questions:
         - id: image
           kind: image-ssim
           label: "The rendering resembles the reference"
-          points: 25
+          points: 40
           mode: dvr
           fullCreditAt: 0.85
           zeroCreditAt: 0.5
@@ -840,24 +825,24 @@ questions:
           points: 30
           mode: enclose
           box: { x: [0.47, 0.53], y: [0.05, 0.95], z: [0.05, 0.95] }
-          maxKeptFraction: 0.3
+          maxKeptFraction: 0.22
         - { id: lighting, kind: lighting-on, label: "Lighting is on", points: 10 }
         - id: diffuse
           kind: parameter-range
-          label: "Strong diffuse light (at least 0.6)"
+          label: "Strong diffuse light"
           points: 10
           parameter: lighting.diffuse
           min: 0.6
         - id: specular
           kind: parameter-range
-          label: "Moderate specular highlights (0.25-0.8)"
+          label: "Moderate specular highlights"
           points: 10
           parameter: lighting.specular
           min: 0.25
           max: 0.8
         - id: ambient
           kind: parameter-range
-          label: "Little ambient light (at most 0.35)"
+          label: "Little ambient light"
           points: 10
           parameter: lighting.ambient
           max: 0.35
@@ -1114,7 +1099,7 @@ questions:
           zeroCreditDeltaE: 30
         - id: lighting
           kind: lighting-on
-          label: "Lighting is on and shows the gradients (diffuse at least 0.4)"
+          label: "Lighting is on and shows the gradients"
           points: 20
           minDiffuse: 0.4
         - id: distance
@@ -1216,13 +1201,13 @@ questions:
         - id: image
           kind: image-ssim
           label: "The rendering resembles the reference"
-          points: 40
+          points: 50
           mode: dvr
           fullCreditAt: 0.85
           zeroCreditAt: 0.45
         - id: flame-low
           kind: tf-color
-          label: "Flame colors: orange-red at value 0.3"
+          label: "Flame colors: orange-red for the lower values"
           points: 15
           value: 0.3
           target: "#d9480f"
@@ -1230,28 +1215,13 @@ questions:
           zeroCreditDeltaE: 40
         - id: flame-high
           kind: tf-color
-          label: "Flame colors: yellow at value 0.8"
+          label: "Flame colors: yellow for the higher values"
           points: 15
           value: 0.8
           target: "#ffe066"
           fullCreditDeltaE: 15
           zeroCreditDeltaE: 40
-        - id: haze
-          kind: tf-opacity
-          label: "The lowest values stay transparent"
-          points: 10
-          from: 0
-          to: 0.06
-          statistic: max
-          max: 0.02
-        - { id: lighting, kind: lighting-on, label: "Lighting is on", points: 10 }
-        - id: size
-          kind: view-range
-          label: "The jet fills the panel (scale 0.8-1.6)"
-          points: 10
-          measure: scale
-          min: 0.8
-          max: 1.6
+        - { id: lighting, kind: lighting-on, label: "Lighting is on", points: 20 }
     explanation: |
       The reference maps the jet's values to flame colors (dark red to yellow), makes the lowest values transparent
       and the highest the most opaque, shades with lighting, tilts the view and zooms in.

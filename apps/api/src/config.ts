@@ -41,6 +41,48 @@ export const ConfigSchema = z.object({
   LTI_REGISTRATION: z.enum(["open", "invite", "off"]).optional(),
   /** How long grade passback waits before its first retry after the LMS fails; each failure doubles it (max 1 h). */
   LTI_RETRY_MS: z.coerce.number().int().min(1).max(3_600_000).optional(),
+  /** Grading worker processes `npm start` runs beside the API (default 1; 0 when NODE_ENV=test). */
+  GRADER_WORKERS: z.coerce
+    .number({ error: "must be a whole number" })
+    .int("must be a whole number")
+    .min(0, "must be 0-16")
+    .max(16, "must be 0-16")
+    .optional(),
+  /** Square size in pixels of the renders the grader compares and keeps. */
+  GRADER_RENDER_SIZE: z.coerce
+    .number({ error: "must be a whole number" })
+    .int("must be a whole number")
+    .min(64, "must be 64-1024")
+    .max(1024, "must be 64-1024")
+    .default(256),
+  /** How long a worker's claim on a job lasts without renewal: a killed worker's jobs are taken again after it. */
+  GRADER_LEASE_SECONDS: z.coerce
+    .number({ error: "must be a number of seconds" })
+    .min(1, "must be 1-3600")
+    .max(3600, "must be 1-3600")
+    .default(60),
+  /** Most jobs (on one data set) a worker claims at once. */
+  GRADER_BATCH: z.coerce
+    .number()
+    .int("must be a whole number")
+    .min(1, "must be 1-500")
+    .max(500, "must be 1-500")
+    .default(20),
+  /** How often an idle worker looks for jobs. */
+  GRADER_POLL_MS: z.coerce
+    .number()
+    .int("must be a whole number")
+    .min(50, "must be 50-60000")
+    .max(60_000, "must be 50-60000")
+    .default(1000),
+  /** The longest one render may take before the try fails as `timeout` (and is retried). */
+  GRADER_RENDER_TIMEOUT_SECONDS: z.coerce
+    .number({ error: "must be a number of seconds" })
+    .min(1, "must be 1-600")
+    .max(600, "must be 1-600")
+    .default(120),
+  /** The first wait before a failed grading try is retried; doubles per failure, up to 10 minutes. */
+  GRADER_RETRY_MS: z.coerce.number().int("must be a whole number").min(1).max(600_000).default(5000),
 });
 
 export type Config = z.infer<typeof ConfigSchema> & {
@@ -48,6 +90,8 @@ export type Config = z.infer<typeof ConfigSchema> & {
   devSignIn: boolean;
   /** LTI_REGISTRATION, defaulting to open with the development sign-in and to invite otherwise. */
   ltiRegistration: "open" | "invite" | "off";
+  /** GRADER_WORKERS, defaulting to 1 (0 in tests, which start their own workers). */
+  graderWorkers: number;
 };
 
 export class ConfigError extends Error {
@@ -69,5 +113,10 @@ export function loadConfig(env: NodeJS.ProcessEnv = process.env): Config {
   }
   const config = parsed.data;
   const devSignIn = config.DEV_SIGNIN ? config.DEV_SIGNIN === "on" : config.NODE_ENV !== "production";
-  return { ...config, devSignIn, ltiRegistration: config.LTI_REGISTRATION ?? (devSignIn ? "open" : "invite") };
+  return {
+    ...config,
+    devSignIn,
+    ltiRegistration: config.LTI_REGISTRATION ?? (devSignIn ? "open" : "invite"),
+    graderWorkers: config.GRADER_WORKERS ?? (config.NODE_ENV === "test" ? 0 : 1),
+  };
 }

@@ -10,6 +10,7 @@ import { closeDb, createDb, type Db } from "./db/client.ts";
 import { assertReachable } from "./db/connect.ts";
 import { startEmbeddedPostgres, type EmbeddedDatabase } from "./db/embedded.ts";
 import { applyMigrations, pendingMigrationsAt, repoRoot } from "./db/migrations.ts";
+import { startGraderProcesses } from "./grading/supervisor.ts";
 import type { Logger } from "./logger.ts";
 import { startLti } from "./lti/start.ts";
 import { startDeadlineSweeper } from "./quiz/sweeper.ts";
@@ -51,6 +52,10 @@ export async function startServer(config: Config, log: Logger): Promise<RunningS
     const sweeper = startDeadlineSweeper(db, log);
     const lti = await startLti(db, log, { retryBaseMs: config.LTI_RETRY_MS });
     ctx.onClose(() => lti.stop());
+    if (config.graderWorkers > 0) {
+      const graders = startGraderProcesses({ count: config.graderWorkers, databaseUrl, log });
+      ctx.onClose(() => graders.stop());
+    }
 
     const url = `http://localhost:${port}/`;
     return {

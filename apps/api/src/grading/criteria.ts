@@ -1,7 +1,8 @@
-// Rubric criteria that a submitted RenderParams decides by itself, evaluated with the renderer's own conventions
-// (@volumevisual/renderer/core: transfer function evaluation, camera distance, quaternion rotation), so a
-// criterion means what the student saw. Image similarity needs the rendered image and `manual` needs a person:
-// for those `points` is null and the grader (or a TA) fills them in.
+// Rubric criteria, scored from a submitted RenderParams with the renderer's own conventions
+// (@volumevisual/renderer/core: transfer function evaluation, camera distance, quaternion rotation), so a criterion
+// means what the student saw, and, for image similarity, from the measured similarity of the student's render to
+// the reference (grade-answer.ts renders both). Each result carries a sentence a student understands: what was
+// measured and what full points need. `manual` criteria stay pending for a person.
 import type {
   RenderParams,
   Rubric,
@@ -12,16 +13,20 @@ import type {
 } from "@volumevisual/quiz-schema";
 import { cameraDistanceInRadii, evaluateTransfer, rotateVector } from "@volumevisual/renderer/core";
 import { ciede2000, hexToLab, srgbToLab } from "./ciede2000.ts";
+import { colorName } from "./color-names.ts";
 
 export interface CriterionCheck {
   id: string;
   label: string;
   maxPoints: number;
-  /** null: this criterion is not decided by the parameters alone. */
+  /** null: not decided yet (a `manual` criterion, or an image criterion without a measured similarity). */
   points: number | null;
-  /** What was measured, for the grader and, after release, the student. */
-  detail: string;
+  /** What was measured and what full points need, for the student after release and for staff. */
+  comment: string;
 }
+
+/** What image criteria need from the renders: the similarity of the student's render to the reference, per mode. */
+export type ImageSimilarity = (mode: "dvr" | "ir") => number | undefined;
 
 export function parameterValue(p: RenderParams, name: RubricParameter): number {
   const [group, field, part] = name.split(".") as [string, string | undefined, string | undefined];
@@ -31,6 +36,18 @@ export function parameterValue(p: RenderParams, name: RubricParameter): number {
   if (group === "view") return p.view[field as "translateX" | "translateY"];
   const [min, max] = p.cutting[field as "x" | "y" | "z"];
   return part === "min" ? min : part === "max" ? max : max - min;
+}
+
+/** The name of a parameter in the words of the control panel. */
+function parameterName(name: RubricParameter): string {
+  const [group, field, part] = name.split(".") as [string, string | undefined, string | undefined];
+  if (group === "samplingRate") return "The sampling rate";
+  if (group === "isovalue") return "The isovalue";
+  if (group === "lighting") return `The ${field === "contrast" ? "lighting contrast" : `${field} light`}`;
+  if (group === "view") return `The view's ${field === "translateX" ? "horizontal" : "vertical"} shift`;
+  const axis = (field ?? "").toUpperCase();
+  if (part === "width") return `The part kept along ${axis}`;
+  return `The ${part === "min" ? "lower" : "upper"} ${axis} cutting plane`;
 }
 
 const VOLUME_AXES: Record<VolumeAxis, [number, number, number]> = {
@@ -50,12 +67,27 @@ const SCREEN: Record<ScreenDirection, [number, number, number]> = {
   "toward-viewer": [0, 0, 1],
   "away-from-viewer": [0, 0, -1],
 };
+const SCREEN_WORDS: Record<ScreenDirection, string> = {
+  right: "right",
+  left: "left",
+  up: "up",
+  down: "down",
+  "toward-viewer": "toward you",
+  "away-from-viewer": "away from you",
+};
 
 const round = (x: number, digits = 3) => Math.round(x * 10 ** digits) / 10 ** digits;
+const fixed = (x: number, digits = 2) => x.toFixed(digits);
 const inRange = (v: number, min?: number, max?: number) =>
   (min === undefined || v >= min) && (max === undefined || v <= max);
-const bounds = (min?: number, max?: number) =>
-  min !== undefined && max !== undefined ? `${min}-${max}` : min !== undefined ? `at least ${min}` : `at most ${max}`;
+const wanted = (min?: number, max?: number, f: (x: number) => string = String) =>
+  min !== undefined && max !== undefined
+    ? `${f(min)} to ${f(max)}`
+    : min !== undefined
+      ? `at least ${f(min)}`
+      : `at most ${f(max!)}`;
+const boxWords = (b: { x: [number, number]; y: [number, number]; z: [number, number] }) =>
+  `x ${b.x[0]}-${b.x[1]}, y ${b.y[0]}-${b.y[1]}, z ${b.z[0]}-${b.z[1]}`;
 
 /** Linear falloff: full points up to `full`, none from `zero` on. */
 function falloff(value: number, full: number, zero: number, points: number, higherIsBetter: boolean): number {
@@ -79,49 +111,74 @@ function opacityStatistic(p: RenderParams, from: number, to: number, statistic: 
   return area / (to - from);
 }
 
-export function checkCriterion(c: RubricCriterion, p: RenderParams): CriterionCheck {
+const STATISTIC_WORDS = { max: "highest", min: "lowest", mean: "average" } as const;
+
+export function checkCriterion(c: RubricCriterion, p: RenderParams, similarity?: ImageSimilarity): CriterionCheck {
   const base = { id: c.id, label: c.label, maxPoints: c.points };
-  const all = (ok: boolean, detail: string): CriterionCheck => ({ ...base, points: ok ? c.points : 0, detail });
+  const all = (ok: boolean, comment: string): CriterionCheck => ({ ...base, points: ok ? c.points : 0, comment });
   switch (c.kind) {
     case "parameter-range": {
       const v = parameterValue(p, c.parameter);
-      return all(inRange(v, c.min, c.max), `${c.parameter} is ${round(v)} (wanted ${bounds(c.min, c.max)})`);
+      return all(
+        inRange(v, c.min, c.max),
+        `${parameterName(c.parameter)} is ${round(v)}; full points need ${wanted(c.min, c.max)}.`,
+      );
     }
     case "cutting-box": {
       const axes = ["x", "y", "z"] as const;
       const kept = axes.map((a) => p.cutting[a]);
       const fraction = kept.reduce((f, [lo, hi]) => f * (hi - lo), 1);
+      const percent = `${round(fraction * 100, 1)}%`;
       if (c.mode === "enclose") {
         const encloses = axes.every((a, i) => kept[i]![0] <= c.box[a][0] && kept[i]![1] >= c.box[a][1]);
         const tight = c.maxKeptFraction === undefined || fraction <= c.maxKeptFraction + 1e-9;
-        const detail = `keeps ${round(fraction * 100, 1)}% of the volume${encloses ? ", around the box" : ", cutting into the box"}${
-          c.maxKeptFraction === undefined ? "" : ` (at most ${round(c.maxKeptFraction * 100, 1)}% wanted)`
+        const need = `full points need the kept part to contain the region ${boxWords(c.box)}${
+          c.maxKeptFraction === undefined
+            ? ""
+            : ` and to keep at most ${round(c.maxKeptFraction * 100, 1)}% of the volume`
         }`;
-        return all(encloses && tight, detail);
+        const found = !encloses
+          ? "The cutting planes cut into the region that must stay"
+          : !tight
+            ? `The cutting planes keep ${percent} of the volume, more than needed`
+            : `The cutting planes keep ${percent} of the volume, around the region that must stay`;
+        return all(encloses && tight, `${found}; ${need}.`);
       }
       const apart = axes.some((a, i) => kept[i]![1] <= c.box[a][0] || kept[i]![0] >= c.box[a][1]);
-      return all(apart, apart ? "the box is cut away" : "part of the box is still kept");
+      return all(
+        apart,
+        `${apart ? "The region is cut away" : "Part of the region is still kept"}; full points need the cutting planes to remove the region ${boxWords(c.box)}.`,
+      );
     }
     case "tf-color": {
       const [r, g, b] = evaluateTransfer(p.transferFunction, c.value);
       const dE = ciede2000(srgbToLab([r, g, b]), hexToLab(c.target));
       const zero = c.zeroCreditDeltaE ?? c.fullCreditDeltaE;
+      const none = zero > c.fullCreditDeltaE ? `, and none are given from ΔE ${zero}` : "";
       return {
         ...base,
         points: falloff(dE, c.fullCreditDeltaE, zero, c.points, false),
-        detail: `color at ${c.value} is ΔE00 ${round(dE, 1)} from ${c.target} (full credit within ${c.fullCreditDeltaE})`,
+        comment: `The color at value ${fixed(c.value)} is ΔE ${round(dE, 1)} from the target ${colorName(c.target)} (${c.target}); full points need ΔE ${c.fullCreditDeltaE} or less${none}.`,
       };
     }
     case "tf-opacity": {
       const v = opacityStatistic(p, c.from, c.to, c.statistic);
       return all(
         inRange(v, c.min, c.max),
-        `${c.statistic} opacity over ${c.from}-${c.to} is ${round(v)} (wanted ${bounds(c.min, c.max)})`,
+        `The ${STATISTIC_WORDS[c.statistic]} opacity over values ${fixed(c.from)}-${fixed(c.to)} is ${fixed(v, 3)}; full points need ${wanted(c.min, c.max)}.`,
       );
     }
     case "view-range": {
-      const v = c.measure === "scale" ? p.view.scale : cameraDistanceInRadii(p.view);
-      return all(inRange(v, c.min, c.max), `${c.measure} is ${round(v, 2)} (wanted ${bounds(c.min, c.max)})`);
+      if (c.measure === "scale")
+        return all(
+          inRange(p.view.scale, c.min, c.max),
+          `The view's scale is ${fixed(p.view.scale)}; full points need ${wanted(c.min, c.max)}.`,
+        );
+      const d = cameraDistanceInRadii(p.view);
+      return all(
+        inRange(d, c.min, c.max),
+        `The camera is ${fixed(d)} radii of the volume from its center; full points need ${wanted(c.min, c.max)}.`,
+      );
     }
     case "view-direction": {
       const d = rotateVector(p.view.rotation, VOLUME_AXES[c.volumeAxis]);
@@ -130,20 +187,32 @@ export function checkCriterion(c: RubricCriterion, p: RenderParams): CriterionCh
       const angle = (Math.acos(cos) * 180) / Math.PI;
       return all(
         angle <= c.maxAngleDeg,
-        `${c.volumeAxis} is ${round(angle, 1)}° from ${c.screen} (at most ${c.maxAngleDeg}° wanted)`,
+        `The volume's ${c.volumeAxis} axis is ${Math.round(angle)}° away from pointing ${SCREEN_WORDS[c.screen]} on the screen; full points need ${c.maxAngleDeg}° or less.`,
       );
     }
     case "lighting-on": {
       const ok = p.lighting.enabled && (c.minDiffuse === undefined || p.lighting.diffuse >= c.minDiffuse);
-      return all(ok, p.lighting.enabled ? `lighting on, diffuse ${p.lighting.diffuse}` : "lighting off");
+      const need =
+        c.minDiffuse === undefined ? "lighting on" : `lighting on with diffuse light ${c.minDiffuse} or more`;
+      return all(
+        ok,
+        `${p.lighting.enabled ? `Lighting is on, with diffuse light ${round(p.lighting.diffuse)}` : "Lighting is off"}; full points need ${need}.`,
+      );
     }
-    case "image-ssim":
-      return { ...base, points: null, detail: "needs the rendered image" };
+    case "image-ssim": {
+      const s = similarity?.(c.mode);
+      if (s === undefined) return { ...base, points: null, comment: "Needs the rendered images." };
+      return {
+        ...base,
+        points: falloff(s, c.fullCreditAt, c.zeroCreditAt, c.points, true),
+        comment: `Your ${c.mode === "dvr" ? "direct volume rendering" : "isosurface rendering"} has a similarity of ${fixed(s)} to the reference (1 is identical; only what either image shows is compared); full points need ${fixed(c.fullCreditAt)} or more, and none are given below ${fixed(c.zeroCreditAt)}.`,
+      };
+    }
     case "manual":
-      return { ...base, points: null, detail: "judged by a person" };
+      return { ...base, points: null, comment: "A person will judge this." };
   }
 }
 
-export function checkRubric(rubric: Rubric, p: RenderParams): CriterionCheck[] {
-  return rubric.criteria.map((c) => checkCriterion(c, p));
+export function checkRubric(rubric: Rubric, p: RenderParams, similarity?: ImageSimilarity): CriterionCheck[] {
+  return rubric.criteria.map((c) => checkCriterion(c, p, similarity));
 }

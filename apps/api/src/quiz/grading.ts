@@ -1,60 +1,90 @@
-// Scoring by instructors and TAs, and the release of scores to students (and, through the outbox, to the LMS).
-// A person's score is final over the automatic grader's: the grader never replaces a `staff` score
-// (grading/queue.ts).
+// Scores of submitted attempts, whoever gives them (the server at submit, the automatic grader, a regrade, a
+// person), and their release to students and, through the outbox, to the LMS. Every change goes through
+// `writeScore`, which keeps the history (ScoreChange: who or what, when, old to new, why), and `refreshTotal`,
+// which keeps the attempt's total and releases it when the placement's policy says so. A person's score is final
+// over the automatic grader's: the grader and regrades never replace a `staff` score (grading/finish-job.ts).
 import type {
   CriterionResult,
   ParameterTask,
   QuestionScore,
   ReleaseResult,
+  ScoreHistory,
   ScoreInput,
+  ScoreSource,
+  ScoreStatus,
 } from "@volumevisual/quiz-schema";
 import type { Auth } from "../auth/session.ts";
 import type { Db } from "../db/client.ts";
+import { Prisma } from "../generated/prisma/client.ts";
 import { badRequest, conflict, notFound } from "../http/errors.ts";
-import { parseCriteria } from "./results.ts";
+import { scoresOf, type StoredImages } from "./score-views.ts";
+import { parseOverrides } from "./settings.ts";
 import { quizVersion } from "./quiz-store.ts";
-import { round } from "./submit.ts";
 
-type Tx = Parameters<Parameters<Db["$transaction"]>[0]>[0];
+export type Tx = Parameters<Parameters<Db["$transaction"]>[0]>[0];
 
-interface ScoreRow {
-  questionId: string;
-  status: "pending" | "graded";
+/** Points to the thousandth: sums of criteria stay exact to read. */
+export function round(points: number): number {
+  return Math.round(points * 1000) / 1000;
+}
+
+export interface ScoreWrite {
+  status: ScoreStatus;
   points: number | null;
-  maxPoints: number;
-  source: "auto" | "grader" | "staff" | null;
-  answerVersion: number | null;
-  criteria: unknown;
+  source: ScoreSource | null;
+  criteria: CriterionResult[];
   feedback: string;
-  gradedAt: Date | null;
-  gradedBy: { id: string; displayName: string } | null;
+  answerVersion: number | null;
+  gradedById: string | null;
+  /** The grader's images; left out, the stored ones stay. */
+  images?: StoredImages | null;
 }
 
-export function questionScore(s: ScoreRow): QuestionScore {
-  return {
-    questionId: s.questionId,
-    status: s.status,
-    points: s.points,
-    maxPoints: s.maxPoints,
-    source: s.source,
-    answerVersion: s.answerVersion,
-    criteria: parseCriteria(s.criteria),
-    feedback: s.feedback,
-    gradedBy: s.gradedBy,
-    gradedAt: s.gradedAt ? s.gradedAt.toISOString() : null,
+export interface ScoreChangeNote {
+  source: ScoreSource;
+  byUserId?: string | null;
+  regradeId?: string | null;
+  reason: string;
+}
+
+/**
+ * Writes one question's score and, when its points or status change, a ScoreChange. The caller holds the attempt's
+ * row lock and calls `refreshTotal` once after its writes.
+ */
+export async function writeScore(
+  tx: Tx,
+  key: { attemptId: string; questionId: string; maxPoints: number },
+  next: ScoreWrite,
+  note: ScoreChangeNote,
+): Promise<void> {
+  const where = { attemptId_questionId: { attemptId: key.attemptId, questionId: key.questionId } };
+  const before = await tx.questionScore.findUnique({ where, select: { status: true, points: true } });
+  const { images, ...rest } = next;
+  const data = {
+    ...rest,
+    gradedAt: new Date(),
+    ...(images !== undefined && { images: images ?? Prisma.DbNull }),
   };
-}
-
-export async function scoresOf(db: Db | Tx, attemptId: string): Promise<QuestionScore[]> {
-  const rows = await db.questionScore.findMany({ where: { attemptId }, orderBy: { questionId: "asc" } });
-  const graderIds = [...new Set(rows.flatMap((r) => (r.gradedById ? [r.gradedById] : [])))];
-  const graders = new Map(
-    (await db.user.findMany({ where: { id: { in: graderIds } }, select: { id: true, displayName: true } })).map((u) => [
-      u.id,
-      u,
-    ]),
-  );
-  return rows.map((r) => questionScore({ ...r, gradedBy: r.gradedById ? (graders.get(r.gradedById) ?? null) : null }));
+  await tx.questionScore.upsert({
+    where,
+    create: { attemptId: key.attemptId, questionId: key.questionId, maxPoints: key.maxPoints, ...data },
+    update: data,
+  });
+  if (before && before.status === next.status && before.points === next.points) return;
+  await tx.scoreChange.create({
+    data: {
+      attemptId: key.attemptId,
+      questionId: key.questionId,
+      source: note.source,
+      byUserId: note.byUserId ?? null,
+      regradeId: note.regradeId ?? null,
+      oldStatus: before?.status ?? null,
+      newStatus: next.status,
+      oldPoints: before?.points ?? null,
+      newPoints: next.points,
+      reason: note.reason.slice(0, 2000),
+    },
+  });
 }
 
 function criteriaPoints(q: ParameterTask, given: NonNullable<ScoreInput["criteria"]>): CriterionResult[] {
@@ -66,24 +96,46 @@ function criteriaPoints(q: ParameterTask, given: NonNullable<ScoreInput["criteri
     const c = byId.get(r.id);
     if (!c) throw badRequest(`give points for every criterion of question ${q.id}; "${r.id}" is missing`);
     if (c.points > r.points) throw badRequest(`criterion "${r.id}" is worth at most ${r.points} points`);
-    return { id: r.id, label: r.label, points: c.points, maxPoints: r.points, comment: c.comment };
+    return { id: r.id, label: r.label, points: c.points, maxPoints: r.points, comment: c.comment, pending: false };
   });
 }
 
-/** Recomputes the attempt's total (null while any question is pending); if released, reports the change. */
+interface AttemptForTotal {
+  id: string;
+  resourceLinkId: string;
+  userId: string;
+  score: number | null;
+  maxScore: number;
+  releasedAt: Date | null;
+}
+
+/**
+ * Recomputes the attempt's total (null while any question waits for the grader or a person). A released attempt
+ * reports the new total to the LMS; a fully graded one is released at once when its placement releases
+ * automatically.
+ */
 export async function refreshTotal(tx: Tx, attemptId: string): Promise<void> {
   const scores = await tx.questionScore.findMany({ where: { attemptId }, select: { status: true, points: true } });
   const total = scores.every((s) => s.status === "graded")
     ? round(scores.reduce((n, s) => n + (s.points ?? 0), 0))
     : null;
-  const a = await tx.attempt.update({ where: { id: attemptId }, data: { score: total } });
-  if (a.releasedAt && total !== null) await writeReleasedGrade(tx, a);
+  const a = await tx.attempt.update({
+    where: { id: attemptId },
+    data: { score: total },
+    include: { resourceLink: { select: { settings: true } } },
+  });
+  if (total === null) return;
+  if (a.releasedAt) await writeReleasedGrade(tx, a);
+  else if (parseOverrides(a.resourceLink.settings).releasePolicy === "auto") await release(tx, a, new Date());
 }
 
-async function writeReleasedGrade(
-  tx: Tx,
-  a: { id: string; resourceLinkId: string; userId: string; score: number | null; maxScore: number },
-): Promise<void> {
+/** Releases a fully graded attempt: students see their scores, and the LMS gets the final grade. */
+export async function release(tx: Tx, a: AttemptForTotal, now: Date): Promise<void> {
+  await tx.attempt.update({ where: { id: a.id }, data: { releasedAt: now } });
+  await writeReleasedGrade(tx, a);
+}
+
+async function writeReleasedGrade(tx: Tx, a: AttemptForTotal): Promise<void> {
   await tx.gradeOutbox.create({
     data: {
       resourceLinkId: a.resourceLinkId,
@@ -97,7 +149,8 @@ async function writeReleasedGrade(
   });
 }
 
-async function lockAttempt(tx: Tx, attemptId: string): Promise<{ status: string; quizVersionId: string }> {
+/** Locks a submitted-or-running attempt's row for a score change. */
+export async function lockAttempt(tx: Tx, attemptId: string): Promise<{ status: string; quizVersionId: string }> {
   const rows = await tx.$queryRaw<{ status: string; quizVersionId: string }[]>`
     SELECT status::text AS status, "quizVersionId" FROM "Attempt" WHERE id = ${attemptId}::uuid FOR UPDATE`;
   const row = rows[0];
@@ -134,26 +187,53 @@ export async function scoreQuestion(
       where: { attemptId_questionId: { attemptId, questionId } },
       select: { version: true },
     });
-    const data = {
-      status: "graded" as const,
-      points,
-      source: "staff" as const,
-      criteria,
-      feedback: input.feedback,
-      gradedById: auth.userId,
-      gradedAt: new Date(),
-      answerVersion: answer?.version ?? null,
-    };
-    await tx.questionScore.upsert({
-      where: { attemptId_questionId: { attemptId, questionId } },
-      create: { attemptId, questionId, maxPoints: q.points, ...data },
-      update: data,
-    });
+    await writeScore(
+      tx,
+      { attemptId, questionId, maxPoints: q.points },
+      {
+        status: "graded",
+        points,
+        source: "staff",
+        criteria,
+        feedback: input.feedback,
+        gradedById: auth.userId,
+        answerVersion: answer?.version ?? null,
+      },
+      { source: "staff", byUserId: auth.userId, reason: input.feedback || "scored by hand" },
+    );
     await refreshTotal(tx, attemptId);
     const score = (await scoresOf(tx, attemptId)).find((s) => s.questionId === questionId);
     if (!score) throw new Error("score vanished inside its transaction");
     return score;
   });
+}
+
+/** Every change of one question's score, oldest first. */
+export async function scoreHistory(db: Db, attemptId: string, questionId: string): Promise<ScoreHistory> {
+  const rows = await db.scoreChange.findMany({
+    where: { attemptId, questionId },
+    orderBy: [{ at: "asc" }, { id: "asc" }],
+  });
+  const ids = [...new Set(rows.flatMap((r) => (r.byUserId ? [r.byUserId] : [])))];
+  const people = new Map(
+    (await db.user.findMany({ where: { id: { in: ids } }, select: { id: true, displayName: true } })).map((u) => [
+      u.id,
+      u,
+    ]),
+  );
+  return {
+    changes: rows.map((r) => ({
+      at: r.at.toISOString(),
+      source: r.source,
+      by: r.byUserId ? (people.get(r.byUserId) ?? null) : null,
+      regradeId: r.regradeId,
+      oldStatus: r.oldStatus,
+      newStatus: r.newStatus,
+      oldPoints: r.oldPoints,
+      newPoints: r.newPoints,
+      reason: r.reason,
+    })),
+  };
 }
 
 /** Releases fully graded, submitted attempts of a placement (all, or those named); already released ones stay. */
@@ -188,14 +268,20 @@ export async function releaseScores(
     for (const a of rows) {
       if (wanted && !wanted.has(a.id)) continue;
       if (a.score === null) {
-        const pending = await tx.questionScore.count({ where: { attemptId: a.id, status: "pending" } });
-        result.notReleased.push({ attemptId: a.id, reason: `${pending} question(s) wait for grading` });
+        const waiting = await tx.questionScore.groupBy({
+          by: ["status"],
+          where: { attemptId: a.id, status: { not: "graded" } },
+          _count: true,
+        });
+        const count = (s: ScoreStatus) => waiting.find((w) => w.status === s)?._count ?? 0;
+        const parts = [
+          count("pending") > 0 ? `${count("pending")} question(s) wait for grading` : null,
+          count("needs_review") > 0 ? `${count("needs_review")} question(s) need review by a person` : null,
+        ].filter((p): p is string => p !== null);
+        result.notReleased.push({ attemptId: a.id, reason: parts.join("; ") });
         continue;
       }
-      if (!a.releasedAt) {
-        await tx.attempt.update({ where: { id: a.id }, data: { releasedAt: now } });
-        await writeReleasedGrade(tx, { ...a, resourceLinkId: placementId });
-      }
+      if (!a.releasedAt) await release(tx, { ...a, resourceLinkId: placementId }, now);
       result.released.push(a.id);
     }
     return result;

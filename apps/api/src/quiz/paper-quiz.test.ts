@@ -99,7 +99,7 @@ describe("the paper's quiz", () => {
       const decided = (p: RenderParams) => checkRubric(task.rubric, p).filter((c) => c.points !== null);
       const reference = decided(task.reference);
       expect(reference.length).toBeGreaterThan(0);
-      for (const c of reference) expect(c.points, `${c.id}: ${c.detail}`).toBe(c.maxPoints);
+      for (const c of reference) expect(c.points, `${c.id}: ${c.comment}`).toBe(c.maxPoints);
       const initial = decided(task.scene.initial);
       const total = (cs: typeof initial) => cs.reduce((n, c) => n + (c.points ?? 0), 0);
       expect(total(initial)).toBeLessThan(total(reference));

@@ -8,6 +8,7 @@ import type {
 } from "@volumevisual/quiz-schema";
 import type { Auth } from "../auth/session.ts";
 import type { Db } from "../db/client.ts";
+import { releaseScores } from "./grading.ts";
 import { notFound } from "../http/errors.ts";
 import { isStaff, type PlacementRow } from "./access.ts";
 import { attemptSummary, attemptsOf, placementSettings } from "./attempts.ts";
@@ -56,12 +57,16 @@ export async function coursePlacements(db: Db, courseId: string): Promise<Placem
   return rows.flatMap((r) => (r.quizId ? [{ ...r, quizId: r.quizId }] : []));
 }
 
-/** Replaces the placement's overrides and applies them to attempts already running. */
+/**
+ * Replaces the placement's overrides and applies them to attempts already running. Turning automatic release on
+ * releases the attempts that are fully graded already, as it would have had it been on.
+ */
 export async function setOverrides(db: Db, placementId: string, overrides: PlacementOverrides): Promise<void> {
   await db.$transaction(async (tx) => {
     await tx.resourceLink.update({ where: { id: placementId }, data: { settings: overrides } });
     await recomputeDeadlines(tx, db, placementId);
   });
+  if (overrides.releasePolicy === "auto") await releaseScores(db, placementId);
 }
 
 async function assertStudentOfCourse(db: Db, courseId: string, userId: string): Promise<void> {

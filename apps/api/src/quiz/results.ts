@@ -25,6 +25,7 @@ export async function releasedResults(db: Db, attempt: AttemptRow, quiz: Quiz): 
         maxPoints: q.points,
         feedback: s?.feedback ?? "",
         criteria: parseCriteria(s?.criteria ?? []),
+        images: null,
         ...(reveal && correct && { correctOptionIds: correct }),
         ...(reveal && q.explanation !== undefined && { explanation: q.explanation }),
       };

@@ -7,15 +7,22 @@ const start = new Date("2030-03-01T10:00:00Z");
 
 describe("effective settings", () => {
   it("takes the quiz's values unless the placement overrides them; null overrides mean none", () => {
-    expect(effectiveSettings(quiz, {})).toEqual({ attemptsAllowed: 2, timeLimitMinutes: 60, dueAt: null });
+    expect(effectiveSettings(quiz, {})).toEqual({
+      attemptsAllowed: 2,
+      timeLimitMinutes: 60,
+      dueAt: null,
+      releasePolicy: "hold",
+    });
     expect(
       effectiveSettings(quiz, { attemptsAllowed: null, timeLimitMinutes: 45, dueAt: "2030-03-01T12:30:00+02:00" }),
     ).toEqual({
       attemptsAllowed: null,
       timeLimitMinutes: 45,
       dueAt: "2030-03-01T10:30:00.000Z",
+      releasePolicy: "hold",
     });
     expect(effectiveSettings(quiz, { timeLimitMinutes: null }).timeLimitMinutes).toBeNull();
+    expect(effectiveSettings(quiz, { releasePolicy: "auto" }).releasePolicy).toBe("auto");
   });
 });
 
@@ -30,7 +37,7 @@ describe("deadlines", () => {
     [null, "2030-03-01T12:00:00Z", 30, "2030-03-01T12:00:00Z"], // no limit: the due date alone
     [null, null, 30, null], // neither: never
   ])("limit %s, due %s, extra %s -> %s", (limit, due, extra, expected) => {
-    const settings = { attemptsAllowed: 1, timeLimitMinutes: limit, dueAt: due };
+    const settings = { attemptsAllowed: 1, timeLimitMinutes: limit, dueAt: due, releasePolicy: "hold" as const };
     expect(computeDeadline(start, settings, extra)).toEqual(at(expected));
   });
 });

@@ -26,6 +26,8 @@ export function effectiveSettings(quiz: QuizSettings, overrides: PlacementOverri
     attemptsAllowed: overrides.attemptsAllowed !== undefined ? overrides.attemptsAllowed : quiz.attemptsAllowed,
     timeLimitMinutes: overrides.timeLimitMinutes !== undefined ? overrides.timeLimitMinutes : quiz.timeLimitMinutes,
     dueAt: normalizeInstant(overrides.dueAt !== undefined ? overrides.dueAt : quiz.dueAt),
+    // Scores wait for staff unless the instructor lets the grader's scores out as soon as an attempt is graded.
+    releasePolicy: overrides.releasePolicy ?? "hold",
   };
 }
 

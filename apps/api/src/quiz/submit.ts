@@ -6,8 +6,10 @@ import { scoreChoice, type AnswerValue, type Question, type SubmitReason } from 
 import type { Db } from "../db/client.ts";
 import { notFound } from "../http/errors.ts";
 import { storedAnswerValue } from "./answers-read.ts";
-import { DEADLINE_GRACE_SECONDS } from "./settings.ts";
+import { release, round } from "./grading.ts";
+import { DEADLINE_GRACE_SECONDS, parseOverrides } from "./settings.ts";
 import { quizVersion } from "./quiz-store.ts";
+import { gradingGroup } from "../grading/jobs.ts";
 
 interface ScoreRow {
   attemptId: string;
@@ -66,19 +68,45 @@ export async function submitAttempt(db: Db, attemptId: string, reason: SubmitRea
     const scores = quiz.questions.map((q) => scoreAtSubmit(attemptId, q, answers.get(q.id), now));
     const allGraded = scores.every((s) => s.status === "graded");
     const total = scores.reduce((sum, s) => sum + (s.points ?? 0), 0);
-    await tx.attempt.update({
+    const attempt = await tx.attempt.update({
       where: { id: attemptId },
       data: { status: "submitted", submittedAt: now, submitReason: reason, score: allGraded ? round(total) : null },
+      include: { resourceLink: { select: { settings: true } } },
     });
     await tx.questionScore.createMany({ data: scores });
+    await tx.scoreChange.createMany({
+      data: scores.flatMap((s) =>
+        s.status === "graded"
+          ? [
+              {
+                attemptId,
+                questionId: s.questionId,
+                source: "auto" as const,
+                newStatus: "graded" as const,
+                newPoints: s.points,
+                reason: s.feedback || "scored at submit",
+              },
+            ]
+          : [],
+      ),
+    });
     const jobs = quiz.questions.flatMap((q) => {
       const answer = answers.get(q.id);
       return q.kind === "parameter-task" && answer
-        ? [{ attemptId, questionId: q.id, answerVersion: answer.version }]
+        ? [
+            {
+              attemptId,
+              questionId: q.id,
+              answerVersion: answer.version,
+              quizVersionId: a.quizVersionId,
+              groupKey: gradingGroup(q),
+            },
+          ]
         : [];
     });
-    if (jobs.length > 0) await tx.gradingJob.createMany({ data: jobs, skipDuplicates: true });
-    // AGS 1.0 Score: the LMS learns of the submission now and of the score at release.
+    if (jobs.length > 0) await tx.gradingJob.createMany({ data: jobs });
+    // AGS 2.0 Score: the LMS learns of the submission now, as waiting for the instructor (Canvas ignores
+    // `Pending`), and of the score at release.
     await tx.gradeOutbox.create({
       data: {
         resourceLinkId: a.resourceLinkId,
@@ -87,9 +115,11 @@ export async function submitAttempt(db: Db, attemptId: string, reason: SubmitRea
         scoreGiven: null,
         scoreMaximum: a.maxScore,
         activityProgress: "Submitted",
-        gradingProgress: allGraded ? "Pending" : "PendingManual",
+        gradingProgress: "PendingManual",
       },
     });
+    if (allGraded && parseOverrides(attempt.resourceLink.settings).releasePolicy === "auto")
+      await release(tx, attempt, now);
     return true;
   });
 }
@@ -110,8 +140,4 @@ export async function submitOverdue(
   let count = 0;
   for (const { id } of rows) if (await submitAttempt(db, id, "deadline")) count++;
   return count;
-}
-
-export function round(points: number): number {
-  return Math.round(points * 1000) / 1000;
 }

@@ -4,6 +4,7 @@ import type { AppContext } from "../context.ts";
 import { attemptRoutes } from "./attempts.ts";
 import { datasetRoutes } from "./datasets.ts";
 import { devSignInRoutes } from "./dev-sign-in.ts";
+import { gradingRoutes } from "./grading.ts";
 import { ltiApiRoutes } from "./lti-api.ts";
 import { openApiRoutes } from "./openapi.ts";
 import { placementRoutes } from "./placements.ts";
@@ -19,6 +20,7 @@ export function apiRoutes(ctx: AppContext): Router {
   router.use(quizRoutes(ctx));
   router.use(placementRoutes(ctx));
   router.use(attemptRoutes(ctx));
+  router.use(gradingRoutes(ctx));
   router.use(quizImageRoutes(ctx));
   router.use(openApiRoutes(ctx));
   router.use(renderRoutes(ctx));

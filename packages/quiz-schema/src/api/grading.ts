@@ -1,7 +1,7 @@
 // What instructors and TAs read and write about attempts: the full quiz with its keys, every answer, and scores.
 import { z } from "zod";
 import { AnswerRecordSchema } from "../quiz/answer.ts";
-import { AttemptSummarySchema, CriterionResultSchema } from "../quiz/attempt.ts";
+import { AttemptSummarySchema, CriterionResultSchema, GradedImagesSchema } from "../quiz/attempt.ts";
 import { CriterionIdSchema, QuestionIdSchema } from "../quiz/ids.ts";
 import { QuizSchema } from "../quiz/quiz.ts";
 
@@ -9,9 +9,51 @@ import { QuizSchema } from "../quiz/quiz.ts";
 export const ScoreSourceSchema = z.enum(["auto", "grader", "staff"]);
 export type ScoreSource = z.infer<typeof ScoreSourceSchema>;
 
+/**
+ * `pending`: waiting for the grader or a person; `needs_review`: the grader has scored every automatic criterion
+ * and a `manual` one waits for a person; `graded`: final.
+ */
+export const ScoreStatusSchema = z.enum(["pending", "needs_review", "graded"]);
+export type ScoreStatus = z.infer<typeof ScoreStatusSchema>;
+
+export const StudentRefSchema = z.object({ id: z.uuid(), displayName: z.string() });
+
+/**
+ * Why the automatic grader could not grade an answer. Retried with backoff: timeout, webgl-unavailable,
+ * render-failed, worker-lost (the worker stopped mid-job too often), internal. Not retried, since another try
+ * gives the same answer: shader-compile, dataset-missing, invalid-submission.
+ */
+export const GradingFailureReasonSchema = z.enum([
+  "timeout",
+  "webgl-unavailable",
+  "shader-compile",
+  "dataset-missing",
+  "invalid-submission",
+  "render-failed",
+  "worker-lost",
+  "internal",
+]);
+export type GradingFailureReason = z.infer<typeof GradingFailureReasonSchema>;
+
+export const GradingJobStateSchema = z.enum(["queued", "running", "done", "failed"]);
+
+/** The automatic grader's latest job for one answer, as staff see it. */
+export const GradingJobViewSchema = z.object({
+  id: z.uuid(),
+  state: GradingJobStateSchema,
+  reason: GradingFailureReasonSchema.nullable(),
+  /** What went wrong, in words, for a failed job (or the last failed try of a queued one). */
+  detail: z.string().nullable(),
+  tries: z.number().int(),
+  maxTries: z.number().int(),
+  createdAt: z.iso.datetime(),
+  finishedAt: z.iso.datetime().nullable(),
+});
+export type GradingJobView = z.output<typeof GradingJobViewSchema>;
+
 export const QuestionScoreSchema = z.object({
   questionId: QuestionIdSchema,
-  status: z.enum(["pending", "graded"]),
+  status: ScoreStatusSchema,
   points: z.number().nullable(),
   maxPoints: z.number(),
   source: ScoreSourceSchema.nullable(),
@@ -21,10 +63,118 @@ export const QuestionScoreSchema = z.object({
   feedback: z.string(),
   gradedBy: z.object({ id: z.uuid(), displayName: z.string() }).nullable(),
   gradedAt: z.iso.datetime().nullable(),
+  /** The grader's images of a parameter answer (staff always; students after release, in their results). */
+  images: GradedImagesSchema.nullable(),
+  /** The automatic grader's latest job for this answer; null for questions it does not grade. */
+  job: GradingJobViewSchema.nullable(),
 });
 export type QuestionScore = z.output<typeof QuestionScoreSchema>;
 
-export const StudentRefSchema = z.object({ id: z.uuid(), displayName: z.string() });
+/** One change of a question's score: who or what, when, from what to what, and why. */
+export const ScoreChangeSchema = z.object({
+  at: z.iso.datetime(),
+  source: ScoreSourceSchema,
+  by: z.object({ id: z.uuid(), displayName: z.string() }).nullable(),
+  regradeId: z.uuid().nullable(),
+  oldStatus: z.enum(["pending", "needs_review", "graded"]).nullable(),
+  newStatus: z.enum(["pending", "needs_review", "graded"]),
+  oldPoints: z.number().nullable(),
+  newPoints: z.number().nullable(),
+  reason: z.string(),
+});
+export type ScoreChange = z.output<typeof ScoreChangeSchema>;
+
+export const ScoreHistorySchema = z.object({ changes: z.array(ScoreChangeSchema) });
+export type ScoreHistory = z.output<typeof ScoreHistorySchema>;
+
+const percentiles = z.object({ p50: z.number(), p95: z.number(), max: z.number() });
+
+/** The grader's queue for one placement, for staff: what waits, runs and failed, and how long the last hour took. */
+export const GradingStatusSchema = z.object({
+  queued: z.number().int(),
+  running: z.number().int(),
+  failed: z.number().int(),
+  doneLastHour: z.number().int(),
+  /** Milliseconds per answer over the jobs done in the last hour, per phase; null when none. */
+  lastHour: z
+    .object({
+      total: percentiles,
+      wait: percentiles,
+      render: percentiles,
+      score: percentiles,
+    })
+    .nullable(),
+  /** Grading workers seen in the last minute (on any placement). */
+  workersAlive: z.number().int(),
+  failedJobs: z.array(
+    z.object({
+      job: GradingJobViewSchema,
+      attemptId: z.uuid(),
+      questionId: QuestionIdSchema,
+      student: StudentRefSchema,
+    }),
+  ),
+});
+export type GradingStatus = z.output<typeof GradingStatusSchema>;
+
+export const RetryResultSchema = z.object({ retried: z.number().int() });
+export type RetryResult = z.output<typeof RetryResultSchema>;
+
+export const RegradeRequestSchema = z.object({
+  /** One question, or every question the grader can score again when left out. */
+  questionId: QuestionIdSchema.optional(),
+  /** Grade with the rubrics and keys of this quiz version; the quiz's current version when left out. */
+  quizVersionId: z.uuid().optional(),
+  reason: z.string().max(500).default(""),
+});
+export type RegradeRequest = z.output<typeof RegradeRequestSchema>;
+
+export const RegradeItemSchema = z.object({
+  attemptId: z.uuid(),
+  attemptNumber: z.number().int(),
+  questionId: QuestionIdSchema,
+  student: StudentRefSchema,
+  state: z.enum(["pending", "ready", "failed"]),
+  oldPoints: z.number().nullable(),
+  oldSource: ScoreSourceSchema.nullable(),
+  newPoints: z.number().nullable(),
+  /** A person scored this question: a regrade shows what the rubric would give, and keeps the person's score. */
+  kept: z.boolean(),
+  changes: z.boolean(),
+  reason: z.string().nullable(),
+});
+export type RegradeItem = z.output<typeof RegradeItemSchema>;
+
+export const RegradeSchema = z.object({
+  id: z.uuid(),
+  placementId: z.uuid(),
+  questionId: QuestionIdSchema.nullable(),
+  quizVersionId: z.uuid(),
+  reason: z.string(),
+  state: z.enum(["preparing", "ready", "applied", "cancelled"]),
+  createdAt: z.iso.datetime(),
+  appliedAt: z.iso.datetime().nullable(),
+  counts: z.object({
+    total: z.number().int(),
+    ready: z.number().int(),
+    failed: z.number().int(),
+    /** Answers whose score the regrade changes (kept ones excluded). */
+    changes: z.number().int(),
+    kept: z.number().int(),
+  }),
+  items: z.array(RegradeItemSchema),
+});
+export type Regrade = z.output<typeof RegradeSchema>;
+
+export const RegradeListSchema = z.object({
+  regrades: z.array(RegradeSchema.omit({ items: true })),
+  /** Questions whose rubric or key in the quiz's current version differs from the version attempts were graded with. */
+  rubricChanged: z.array(
+    z.object({ questionId: QuestionIdSchema, attempts: z.number().int(), fromVersionIds: z.array(z.uuid()) }),
+  ),
+  currentVersionId: z.uuid(),
+});
+export type RegradeList = z.output<typeof RegradeListSchema>;
 
 export const StaffAttemptSchema = AttemptSummarySchema.extend({ student: StudentRefSchema });
 export type StaffAttempt = z.output<typeof StaffAttemptSchema>;

@@ -8,10 +8,18 @@ const instant = z.iso.datetime({ offset: true });
  * An instructor's overrides of the quiz's own settings for one placement. A missing key keeps the quiz's value;
  * null means "none" (no attempt limit, no time limit, no due date).
  */
+/**
+ * When students (and the LMS) see their scores: `hold` until staff release them (the default), or `auto`, as
+ * soon as every question of an attempt is graded.
+ */
+export const ReleasePolicySchema = z.enum(["hold", "auto"]);
+export type ReleasePolicy = z.infer<typeof ReleasePolicySchema>;
+
 export const PlacementOverridesSchema = z.object({
   attemptsAllowed: z.number().int().min(1).max(100).nullable().optional(),
   timeLimitMinutes: z.number().int().min(1).max(10_080).nullable().optional(),
   dueAt: instant.nullable().optional(),
+  releasePolicy: ReleasePolicySchema.optional(),
 });
 export type PlacementOverrides = z.output<typeof PlacementOverridesSchema>;
 
@@ -20,6 +28,7 @@ export const EffectiveSettingsSchema = z.object({
   attemptsAllowed: z.number().int().nullable(),
   timeLimitMinutes: z.number().int().nullable(),
   dueAt: z.iso.datetime().nullable(),
+  releasePolicy: ReleasePolicySchema,
 });
 export type EffectiveSettings = z.output<typeof EffectiveSettingsSchema>;
 

@@ -42,9 +42,28 @@ export const CriterionResultSchema = z.object({
   label: z.string(),
   points: z.number(),
   maxPoints: z.number(),
+  /** What was found, in a sentence for the student (the grader's), or a person's comment. */
   comment: z.string().default(""),
+  /** A `manual` criterion the grader left for a person; `points` is 0 until one scores it. */
+  pending: z.boolean().default(false),
 });
 export type CriterionResult = z.output<typeof CriterionResultSchema>;
+
+/**
+ * The three images the grader keeps of a parameter answer, rendered the same way (size, mode): URLs of PNGs that
+ * name their content, so they can be cached for good.
+ */
+export const GradedImagesSchema = z.object({
+  mode: z.enum(["dvr", "ir"]),
+  width: z.number().int(),
+  height: z.number().int(),
+  student: z.string(),
+  reference: z.string(),
+  difference: z.string(),
+  /** The foreground-weighted SSIM of the student's render against the reference, 1 for identical. */
+  similarity: z.number().nullable(),
+});
+export type GradedImages = z.output<typeof GradedImagesSchema>;
 
 export const QuestionResultSchema = z.object({
   questionId: QuestionIdSchema,
@@ -52,6 +71,8 @@ export const QuestionResultSchema = z.object({
   maxPoints: z.number(),
   feedback: z.string(),
   criteria: z.array(CriterionResultSchema),
+  /** The grader's images of a parameter answer: the student's render, the reference and their difference. */
+  images: GradedImagesSchema.nullable().default(null),
   /** Choice questions, when the quiz reveals answers after release. */
   correctOptionIds: z.array(OptionIdSchema).optional(),
   explanation: z.string().optional(),

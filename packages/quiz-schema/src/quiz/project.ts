@@ -34,7 +34,17 @@ export function toStudentQuestion(q: Question, optionOrder?: readonly string[]):
     case "text":
       return { ...common, kind: q.kind, maxLength: q.maxLength };
     case "parameter-task":
-      return { ...common, kind: q.kind, scene: q.scene, referenceImage: q.referenceImage };
+      return {
+        ...common,
+        kind: q.kind,
+        scene: q.scene,
+        referenceImage: q.referenceImage,
+        gradedAspects: q.rubric.criteria.map((c) => ({
+          label: c.label,
+          points: c.points,
+          byPerson: c.kind === "manual",
+        })),
+      };
   }
 }
 

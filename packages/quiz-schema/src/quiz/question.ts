@@ -64,12 +64,23 @@ export const StudentTextQuestionSchema = z.object({
   graderNotes: absent,
   figures: z.array(StudentFigureSchema).max(8).default([]),
 });
+/** One aspect of a parameter task that will be graded, as a student is told before submitting. */
+export const GradedAspectSchema = z.object({
+  label: z.string(),
+  points: z.number(),
+  /** Judged by a person rather than the automatic grader. */
+  byPerson: z.boolean(),
+});
+export type GradedAspect = z.output<typeof GradedAspectSchema>;
+
 export const StudentParameterTaskSchema = z.object({
   ...studentBase,
   kind: z.literal("parameter-task"),
   scene: SceneSchema,
   /** Whether an image rendered from the (hidden) reference parameters is shown, and how. */
   referenceImage: z.enum(["none", "dvr", "ir"]),
+  /** What will be graded, told before submitting: each rubric criterion's label and points, no thresholds. */
+  gradedAspects: z.array(GradedAspectSchema).max(30),
   reference: absent,
   rubric: absent,
   figures: z.array(StudentFigureSchema).max(8).default([]),
@@ -110,6 +121,8 @@ export const TextQuestionSchema = StudentTextQuestionSchema.extend({
 export const ParameterTaskSchema = StudentParameterTaskSchema.extend({
   ...authoring,
   referenceImage: RenderModeSchema.or(z.literal("none")).default("dvr"),
+  /** Derived from the rubric for students (project.ts); an author writes the rubric. */
+  gradedAspects: absent,
   /** The parameters the reference image is rendered from and the rubric compares against. */
   reference: RenderParamsSchema,
   rubric: RubricSchema,

@@ -55,6 +55,26 @@ describe("QuizSchema", () => {
     ]);
   });
 
+  it("refuses an image criterion without a reference image, and labels that give a threshold away", () => {
+    const q = clone();
+    type Loose = Record<string, unknown>;
+    const task = q.questions[3] as unknown as Loose;
+    const criteria = (task["rubric"] as { criteria: Loose[] }).criteria;
+    const image = criteria.findIndex((c) => c["kind"] === "image-ssim");
+    expect(image).toBeGreaterThanOrEqual(0);
+    task["referenceImage"] = "none";
+    const rate = criteria.findIndex((c) => c["kind"] === "parameter-range");
+    criteria[rate]!["label"] = `Sampling rate of at least ${String(criteria[rate]!["min"])}`;
+    expect(issues(q)).toEqual([
+      `questions.3.rubric.criteria.${rate}.label: the label gives away the threshold ${String(criteria[rate]!["min"])}; students see labels before they submit, so say what is checked, not the numbers`,
+      `questions.3.rubric.criteria.${image}: criterion "${String(criteria[image]!["id"])}" compares with the reference image, so referenceImage must be dvr or ir, not none`,
+    ]);
+    // Numbers that are not settings of the criterion are fine.
+    criteria[rate]!["label"] = "Sampling rate, as in the 2 reference images";
+    task["referenceImage"] = "dvr";
+    expect(issues(q)).toEqual([]);
+  });
+
   it("rejects malformed fields with zod's own messages at their paths", () => {
     const q = clone();
     const task = q.questions[3] as { rubric: { criteria: Record<string, unknown>[] } };

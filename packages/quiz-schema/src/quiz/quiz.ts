@@ -4,6 +4,7 @@
 import { z } from "zod";
 import { QuizIdSchema } from "./ids.ts";
 import { QuestionSchema, type Question } from "./question.ts";
+import type { RubricCriterion } from "./rubric.ts";
 import { sameDataset } from "./scene.ts";
 
 export const QUIZ_SCHEMA_VERSION = 1;
@@ -92,10 +93,65 @@ function questionIssues(q: Question): Issue[] {
           path: ["rubric", "criteria"],
           message: `criteria add up to ${total} points but the question is worth ${q.points}`,
         });
+      // A student graded on how their image compares with a reference must be able to see that reference; and
+      // students read the labels before submitting, so a label must not give away a threshold.
+      q.rubric.criteria.forEach((c, i) => {
+        const revealed = revealedThreshold(c);
+        if (revealed !== null)
+          issues.push({
+            path: ["rubric", "criteria", i, "label"],
+            message: `the label gives away the threshold ${revealed}; students see labels before they submit, so say what is checked, not the numbers`,
+          });
+        if (c.kind === "image-ssim" && q.referenceImage === "none")
+          issues.push({
+            path: ["rubric", "criteria", i],
+            message: `criterion "${c.id}" compares with the reference image, so referenceImage must be dvr or ir, not none`,
+          });
+      });
       break;
     }
     case "text":
       break;
   }
   return issues;
+}
+
+/** The first number of a criterion's settings that its label spells out, or null. */
+function revealedThreshold(c: RubricCriterion): number | null {
+  const settings: (number | undefined)[] = [];
+  switch (c.kind) {
+    case "parameter-range":
+    case "view-range":
+      settings.push(c.min, c.max);
+      break;
+    case "tf-opacity":
+      settings.push(c.from, c.to, c.min, c.max);
+      break;
+    case "tf-color":
+      settings.push(c.value, c.fullCreditDeltaE, c.zeroCreditDeltaE);
+      break;
+    case "image-ssim":
+      settings.push(c.fullCreditAt, c.zeroCreditAt);
+      break;
+    case "view-direction":
+      settings.push(c.maxAngleDeg);
+      break;
+    case "lighting-on":
+      settings.push(c.minDiffuse);
+      break;
+    case "cutting-box":
+      // The box's edges of 0 and 1 (the whole axis) reveal nothing.
+      settings.push(
+        ...Object.values(c.box)
+          .flat()
+          .filter((v) => v !== 0 && v !== 1),
+        c.maxKeptFraction,
+      );
+      break;
+    case "manual":
+      break;
+  }
+  const numbers = (c.label.match(/\d+(?:\.\d+)?|\.\d+/g) ?? []).map(Number);
+  const hit = settings.find((v) => v !== undefined && numbers.some((n) => Math.abs(n - v) < 1e-9));
+  return hit ?? null;
 }

@@ -13,7 +13,7 @@ describe("questionImages", () => {
   it("shows a parameter task's reference in the mode it asks for, and none where it says none", () => {
     const q18 = byId("q18") as ParameterTask;
     expect(questionImages(q18)).toEqual([{ name: "reference", mode: "ir", params: q18.reference }]);
-    expect(questionImages(byId("q6"))).toEqual([]);
+    expect(questionImages(byId("q8"))).toEqual([]); // referenceImage: none
     expect(questionImages(byId("q2"))).toEqual([]);
   });
 

@@ -48,6 +48,7 @@ const quiz = StudentQuizSchema.parse({
       prompt: "Light it",
       points: 10,
       referenceImage: "dvr",
+      gradedAspects: [{ label: "Lighting on", points: 10, byPerson: false }],
       scene: { dataset: { id: "ds" }, panel: "switch", controls: { lighting: true }, initial },
     },
   ],
@@ -148,7 +149,7 @@ class FakeApi implements QuizServices {
       id: "00000000-0000-4000-8000-000000000001",
       title: "Test",
       quiz: { id: "t", title: "Test quiz", description: "", questionCount: 3, maxScore: 30 },
-      settings: { attemptsAllowed: 2, timeLimitMinutes: null, dueAt: null },
+      settings: { attemptsAllowed: 2, timeLimitMinutes: null, dueAt: null, releasePolicy: "hold" },
       me: { extraTimeMinutes: 0, extraAttempts: 0, attemptsLeft: 2, attempts: this.attempt ? [this.attempt] : [] },
     };
   };

@@ -1,0 +1,42 @@
+// The grader's renderer: a headless render pool (one long-lived Chromium with one page, reused across jobs; the
+// page keeps the last volume uploaded, so a batch on one data set uploads it once), rendering without jitter.
+import { resolve } from "node:path";
+import type { RenderMode } from "@volumevisual/quiz-schema";
+import { createRenderPool, loadCatalogueVolume, type RenderPool } from "@volumevisual/renderer/headless";
+import { repoRoot } from "../db/migrations.ts";
+import type { GradingRenderer } from "./grade-answer.ts";
+
+export interface PoolRenderer extends GradingRenderer {
+  readonly pool: RenderPool;
+  close(): Promise<void>;
+}
+
+export function createGradingRenderer(options: {
+  size: number;
+  timeoutMs: number;
+  datasetsRoot?: string | undefined;
+}): PoolRenderer {
+  const root = options.datasetsRoot ? resolve(repoRoot, options.datasetsRoot) : undefined;
+  const pool = createRenderPool({
+    pages: 1,
+    maxQueue: 4,
+    // A worker stays ready between bursts of submissions; an idle browser is closed after a while.
+    idleMs: 10 * 60_000,
+    width: options.size,
+    height: options.size,
+    timeoutMs: options.timeoutMs,
+    resolveDataset: (id, variable) => loadCatalogueVolume(id, variable, root),
+  });
+  return {
+    pool,
+    async render(params, mode: RenderMode, size) {
+      const source = params.dataset.variable
+        ? { datasetId: params.dataset.id, variable: params.dataset.variable }
+        : { datasetId: params.dataset.id };
+      const [panel] = await pool.renderImages(params, source, mode, { width: size, height: size });
+      if (!panel) throw new Error("the renderer returned no image");
+      return panel;
+    },
+    close: () => pool.close(),
+  };
+}

@@ -1,0 +1,202 @@
+// The automatic grader as staff see it: the queue of a placement (waiting, running, failed with reasons, the last
+// hour's timings), retrying failed jobs, a question's score history, and regrades with their preview; and the
+// grader's three images of an answer (the student's render, the reference, their difference) as PNG, for staff
+// always and for the attempt's student after release. The images are a plain Express route, since defineRoute
+// replies are JSON; the rest are declared with defineRoute.
+import {
+  GradingStatusSchema,
+  QuestionIdSchema,
+  RegradeListSchema,
+  RegradeRequestSchema,
+  RegradeSchema,
+  RetryResultSchema,
+  ScoreHistorySchema,
+} from "@volumevisual/quiz-schema";
+import { Router } from "express";
+import { z } from "zod";
+import { sessionToken } from "../auth/cookies.ts";
+import { findSession } from "../auth/session.ts";
+import type { AppContext } from "../context.ts";
+import { defineRoute } from "../http/api-route.ts";
+import { forbidden, notFound, parseOr400, unauthorized } from "../http/errors.ts";
+import { applyRegrade, cancelRegrade, createRegrade, regradeList, regradeView } from "../grading/regrade.ts";
+import { gradingStatus, retryJobs } from "../grading/status.ts";
+import { attemptFor, isStaff, placementFor } from "../quiz/access.ts";
+import { scoreHistory } from "../quiz/grading.ts";
+import { GRADED_IMAGE_NAMES, parseStoredImages } from "../quiz/score-views.ts";
+
+const STAFF = ["ta", "instructor"] as const;
+const Placement = z.object({ placementId: z.uuid() });
+const PlacementRegrade = Placement.extend({ regradeId: z.uuid() });
+const Job = z.object({ jobId: z.uuid() });
+const AttemptQuestion = z.object({ attemptId: z.uuid(), questionId: QuestionIdSchema });
+const ImageParams = AttemptQuestion.extend({ name: z.enum(GRADED_IMAGE_NAMES) });
+
+export function gradingRoutes(ctx: AppContext): Router {
+  const router = Router();
+  const db = () => ctx.db();
+
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/placements/:placementId/grading",
+    tag: "grading",
+    summary: "The automatic grader's queue for this placement: waiting, running, failed (with reasons), timings",
+    access: STAFF,
+    params: Placement,
+    responses: { 200: GradingStatusSchema },
+    errors: [404],
+    handler: async ({ auth, params }) => {
+      const p = await placementFor(db(), auth, params.placementId);
+      return { status: 200 as const, body: await gradingStatus(db(), p.id) };
+    },
+  });
+  defineRoute(ctx, router, {
+    method: "post",
+    path: "/placements/:placementId/grading/retry",
+    tag: "grading",
+    summary: "Grade every failed answer of this placement again",
+    access: STAFF,
+    params: Placement,
+    responses: { 200: RetryResultSchema },
+    errors: [404],
+    handler: async ({ auth, params }) => {
+      const p = await placementFor(db(), auth, params.placementId);
+      return { status: 200 as const, body: await retryJobs(db(), { placementId: p.id }) };
+    },
+  });
+  defineRoute(ctx, router, {
+    method: "post",
+    path: "/grading-jobs/:jobId/retry",
+    tag: "grading",
+    summary: "Grade a failed answer again",
+    access: STAFF,
+    params: Job,
+    responses: { 200: RetryResultSchema },
+    errors: [404],
+    handler: async ({ auth, params }) => {
+      const job = await db().gradingJob.findUnique({
+        where: { id: params.jobId },
+        select: { attempt: { select: { resourceLink: { select: { courseId: true } } } } },
+      });
+      if (!job || job.attempt.resourceLink.courseId !== auth.courseId) throw notFound("No such grading job.");
+      return { status: 200 as const, body: await retryJobs(db(), { ids: [params.jobId] }) };
+    },
+  });
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/attempts/:attemptId/questions/:questionId/history",
+    tag: "grading",
+    summary: "Every change of a question's score: who or what, when, old to new, why",
+    access: STAFF,
+    params: AttemptQuestion,
+    responses: { 200: ScoreHistorySchema },
+    errors: [404],
+    handler: async ({ auth, params }) => {
+      const a = await attemptFor(db(), auth, params.attemptId);
+      return { status: 200 as const, body: await scoreHistory(db(), a.id, params.questionId) };
+    },
+  });
+
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/placements/:placementId/regrades",
+    tag: "grading",
+    summary: "This placement's regrades, and questions whose rubric or key changed since its answers were graded",
+    access: STAFF,
+    params: Placement,
+    responses: { 200: RegradeListSchema },
+    errors: [404],
+    handler: async ({ auth, params }) => {
+      const p = await placementFor(db(), auth, params.placementId);
+      return { status: 200 as const, body: await regradeList(db(), p) };
+    },
+  });
+  defineRoute(ctx, router, {
+    method: "post",
+    path: "/placements/:placementId/regrades",
+    tag: "grading",
+    summary: "Preview a regrade of one question (or all) with a quiz version's rubrics and keys; nothing changes yet",
+    access: STAFF,
+    params: Placement,
+    body: RegradeRequestSchema,
+    responses: { 201: RegradeSchema },
+    errors: [400, 404],
+    handler: async ({ auth, params, body }) => {
+      const p = await placementFor(db(), auth, params.placementId);
+      const id = await createRegrade(db(), auth, p, body);
+      return { status: 201 as const, body: await regradeView(db(), p.id, id) };
+    },
+  });
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/placements/:placementId/regrades/:regradeId",
+    tag: "grading",
+    summary: "A regrade's preview: each answer's old and new score, which change, and which a person's score keeps",
+    access: STAFF,
+    params: PlacementRegrade,
+    responses: { 200: RegradeSchema },
+    errors: [404],
+    handler: async ({ auth, params }) => {
+      const p = await placementFor(db(), auth, params.placementId);
+      return { status: 200 as const, body: await regradeView(db(), p.id, params.regradeId) };
+    },
+  });
+  defineRoute(ctx, router, {
+    method: "post",
+    path: "/placements/:placementId/regrades/:regradeId/apply",
+    tag: "grading",
+    summary: "Apply a ready regrade: write the previewed scores (never over a person's), with their history",
+    access: ["instructor"],
+    params: PlacementRegrade,
+    responses: { 200: RegradeSchema },
+    errors: [404, 409],
+    handler: async ({ auth, params }) => {
+      const p = await placementFor(db(), auth, params.placementId);
+      await applyRegrade(db(), auth, p.id, params.regradeId);
+      return { status: 200 as const, body: await regradeView(db(), p.id, params.regradeId) };
+    },
+  });
+  defineRoute(ctx, router, {
+    method: "post",
+    path: "/placements/:placementId/regrades/:regradeId/cancel",
+    tag: "grading",
+    summary: "Cancel a regrade that has not been applied",
+    access: ["instructor"],
+    params: PlacementRegrade,
+    responses: { 200: RegradeSchema },
+    errors: [404, 409],
+    handler: async ({ auth, params }) => {
+      const p = await placementFor(db(), auth, params.placementId);
+      await cancelRegrade(db(), p.id, params.regradeId);
+      return { status: 200 as const, body: await regradeView(db(), p.id, params.regradeId) };
+    },
+  });
+
+  router.get("/attempts/:attemptId/questions/:questionId/images/:name.png", async (req, res) => {
+    const p = parseOr400(ImageParams, req.params, "params");
+    const token = sessionToken(req);
+    const auth = token ? await findSession(db(), token) : null;
+    if (!auth) throw unauthorized("Sign in first (your session may have expired).");
+    const attempt = await attemptFor(db(), auth, p.attemptId);
+    if (!isStaff(auth) && !attempt.releasedAt)
+      throw forbidden("The grader's images are shown with your scores, once they are released.");
+    const score = await db().questionScore.findUnique({
+      where: { attemptId_questionId: { attemptId: attempt.id, questionId: p.questionId } },
+      select: { images: true },
+    });
+    const hash = parseStoredImages(score?.images)?.[p.name];
+    const image = hash ? await db().gradingImage.findUnique({ where: { hash }, select: { png: true } }) : null;
+    if (!hash || !image) throw notFound("The grader has no such image of this answer.");
+    const etag = `"${hash}"`;
+    res.setHeader("ETag", etag);
+    // The URL names the content (?v=), so the image behind it never changes; it stays private to its viewers.
+    const current = typeof req.query.v === "string" && hash.startsWith(req.query.v);
+    res.setHeader("Cache-Control", current ? "private, max-age=31536000, immutable" : "private, no-cache");
+    if (req.get("if-none-match") === etag) {
+      res.status(304).end();
+      return;
+    }
+    res.status(200).type("image/png").send(Buffer.from(image.png));
+  });
+  return router;
+}
