@@ -1,11 +1,10 @@
 // What a student sees after release: the score and feedback per question, and, when the quiz reveals answers,
-// the correct options and explanations. Never called for an attempt that is not released.
-import { CriterionResultSchema, type AttemptResults, type Quiz } from "@volumevisual/quiz-schema";
-import { z } from "zod";
+// the correct options and explanations, and the grader's images of parameter answers. Never called for an attempt
+// that is not released.
+import type { AttemptResults, Quiz } from "@volumevisual/quiz-schema";
 import type { Db } from "../db/client.ts";
 import type { AttemptRow } from "./access.ts";
-
-export const parseCriteria = (json: unknown) => z.array(CriterionResultSchema).catch([]).parse(json);
+import { imagesView, parseCriteria } from "./score-views.ts";
 
 export async function releasedResults(db: Db, attempt: AttemptRow, quiz: Quiz): Promise<AttemptResults> {
   if (!attempt.releasedAt) throw new Error("releasedResults called for an unreleased attempt");
@@ -25,7 +24,7 @@ export async function releasedResults(db: Db, attempt: AttemptRow, quiz: Quiz): 
         maxPoints: q.points,
         feedback: s?.feedback ?? "",
         criteria: parseCriteria(s?.criteria ?? []),
-        images: null,
+        images: imagesView(attempt.id, q.id, s?.images),
         ...(reveal && correct && { correctOptionIds: correct }),
         ...(reveal && q.explanation !== undefined && { explanation: q.explanation }),
       };

@@ -1,6 +1,7 @@
 // How stored scores, grader images and grading jobs read in the API: QuestionScore rows become the shared
 // QuestionScoreSchema, with the grader's images as URLs that name their content and the latest grading job.
 import {
+  CriterionResultSchema,
   GradingFailureReasonSchema,
   type GradedImages,
   type GradingJobView,
@@ -8,9 +9,10 @@ import {
 } from "@volumevisual/quiz-schema";
 import { z } from "zod";
 import type { Db } from "../db/client.ts";
-import { parseCriteria } from "./results.ts";
 
 type Tx = Parameters<Parameters<Db["$transaction"]>[0]>[0];
+
+export const parseCriteria = (json: unknown) => z.array(CriterionResultSchema).catch([]).parse(json);
 
 /** What QuestionScore.images holds: the GradingImage hashes of the grader's three images. */
 export const StoredImagesSchema = z.object({

@@ -18,6 +18,10 @@ interface Ids {
   attemptA: string;
   attemptB: string;
   studentB: string;
+  /** A failed grading job of B's attempt, and two ready regrades of the placement (one to apply, one to cancel). */
+  jobB: string;
+  regradeToApply: string;
+  regradeToCancel: string;
 }
 
 interface Rule {
@@ -110,6 +114,44 @@ const RULES: Record<string, Rule> = {
     path: (i) => `/api/attempts/${i.attemptB}/release`,
     expect: [401, 403, 403, 200, 200, 403, 404],
   },
+  "get /placements/:placementId/grading": {
+    path: (i) => `/api/placements/${i.placementX}/grading`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "post /placements/:placementId/grading/retry": {
+    path: (i) => `/api/placements/${i.placementX}/grading/retry`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "post /grading-jobs/:jobId/retry": {
+    path: (i) => `/api/grading-jobs/${i.jobB}/retry`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "get /attempts/:attemptId/questions/:questionId/history": {
+    path: (i) => `/api/attempts/${i.attemptB}/questions/q1/history`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "get /placements/:placementId/regrades": {
+    path: (i) => `/api/placements/${i.placementX}/regrades`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "post /placements/:placementId/regrades": {
+    path: (i) => `/api/placements/${i.placementX}/regrades`,
+    body: { questionId: "q2" },
+    expect: [401, 403, 403, 201, 201, 403, 404],
+  },
+  "get /placements/:placementId/regrades/:regradeId": {
+    path: (i) => `/api/placements/${i.placementX}/regrades/${i.regradeToApply}`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "post /placements/:placementId/regrades/:regradeId/cancel": {
+    path: (i) => `/api/placements/${i.placementX}/regrades/${i.regradeToCancel}/cancel`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  // The instructor applies it; applying again is a conflict, which instructorY never reaches.
+  "post /placements/:placementId/regrades/:regradeId/apply": {
+    path: (i) => `/api/placements/${i.placementX}/regrades/${i.regradeToApply}/apply`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
   "get /placements/:placementId/grade-deliveries": {
     path: (i) => `/api/placements/${i.placementX}/grade-deliveries`,
     expect: [401, 403, 403, 200, 200, 403, 404],
@@ -158,11 +200,32 @@ beforeAll(async () => {
   const a = await actors.studentA.call<AttemptView>("POST", `/api/placements/${x.placementId}/attempts`);
   const b = await actors.studentB.call<AttemptView>("POST", `/api/placements/${x.placementId}/attempts`);
   await actors.studentB.call("POST", `/api/attempts/${b.body.attempt.id}/submit`);
+  const db = server.ctx.db();
+  const attemptB = await db.attempt.findUniqueOrThrow({ where: { id: b.body.attempt.id } });
+  const job = await db.gradingJob.create({
+    data: {
+      attemptId: attemptB.id,
+      questionId: "q6",
+      answerVersion: 1,
+      quizVersionId: attemptB.quizVersionId,
+      status: "failed",
+      reason: "timeout",
+      // Never run again by a worker in this file: it only needs to exist.
+      runAfter: new Date(Date.now() + 3600_000),
+    },
+  });
+  const regrade = () =>
+    db.regrade.create({
+      data: { resourceLinkId: x.placementId, quizVersionId: attemptB.quizVersionId, status: "ready" },
+    });
   ids = {
     placementX: x.placementId,
     attemptA: a.body.attempt.id,
     attemptB: b.body.attempt.id,
     studentB: actors.studentB.userId,
+    jobB: job.id,
+    regradeToApply: (await regrade()).id,
+    regradeToCancel: (await regrade()).id,
   };
 });
 afterAll(async () => {
