@@ -35,6 +35,8 @@ export interface TestLms {
   failScores(count: number, status?: number): void;
   /** While down, the token and service endpoints drop the connection (the LMS is unreachable). */
   setDown(down: boolean): void;
+  /** Score posts wait `ms` before they are answered (0: at once). */
+  delayScores(ms: number): void;
   /** The LMS page that starts a launch: top-level (`window`) or inside an iframe with platform storage. */
   launchUrl(o: {
     userId: string;
@@ -56,6 +58,7 @@ export async function startTestLms(options: { host?: string; port?: number } = {
   let keys: LmsKey[] = [makeKey()];
   let failing = { count: 0, status: 503 };
   let down = false;
+  let scoreDelayMs = 0;
   let registrationToken = randomBytes(24).toString("base64url");
   const server: Server = createServer((req, res) => {
     handle(req, res).catch((err: unknown) => {
@@ -88,6 +91,7 @@ export async function startTestLms(options: { host?: string; port?: number } = {
       failing.count--;
       return failing.status;
     },
+    scoreDelayMs: () => scoreDelayMs,
   });
 
   function launchUrl(o: Parameters<TestLms["launchUrl"]>[0]): string {
@@ -435,6 +439,9 @@ export async function startTestLms(options: { host?: string; port?: number } = {
     },
     setDown(d) {
       down = d;
+    },
+    delayScores(ms) {
+      scoreDelayMs = ms;
     },
     launchUrl,
     coursePageUrl: (courseId, userId, mode) =>

@@ -1,6 +1,7 @@
 // The test LMS's LTI Advantage services: the OAuth 2 token endpoint (Security Framework 4.1: client credentials with
 // a JWT assertion verified against the tool's JWKS, a jti used once), line items and scores (AGS 2.0, each with its
-// media type and scope) and the roster (NRPS 2.0, two members a page, Link rel="next").
+// media type and scope; like Moodle, a score must be newer than the last one) and the roster (NRPS 2.0, two members
+// a page, Link rel="next").
 import { randomBytes } from "node:crypto";
 import type { IncomingMessage, ServerResponse } from "node:http";
 import { createRemoteJWKSet, jwtVerify } from "jose";
@@ -29,6 +30,8 @@ export interface ServiceContext {
   isDown(): boolean;
   /** A status to fail the next score post with, or null. */
   takeScoreFailure(): number | null;
+  /** How long a score post waits before it is answered (a slow gradebook). */
+  scoreDelayMs(): number;
 }
 
 export function serviceRoutes(c: ServiceContext) {
@@ -142,6 +145,8 @@ export function serviceRoutes(c: ServiceContext) {
     m = /^\/api\/courses\/([^/]+)\/lineitems\/([^/]+)\/scores$/.exec(path);
     if (m && req.method === "POST") {
       const [, courseId = "", id = ""] = m;
+      const delay = c.scoreDelayMs();
+      if (delay > 0) await new Promise((resolve) => setTimeout(resolve, delay));
       const status = c.takeScoreFailure();
       if (status !== null) {
         c.model.scoreRequests.push({ at: new Date(), status });
@@ -164,6 +169,14 @@ export function serviceRoutes(c: ServiceContext) {
       if (!body.success || !course?.members.has(body.data.userId)) {
         c.model.scoreRequests.push({ at: new Date(), status: 400 });
         sendJson(res, 400, { error: body.success ? "user is not in this course" : body.error.message });
+        return true;
+      }
+      // As Moodle does, 409 for a score not newer than the last one accepted (AGS 2.0 section 3.4: an older score
+      // must not replace a newer one).
+      const previous = c.model.scores.filter((s) => s.lineItemId === id && s.userId === body.data.userId).at(-1);
+      if (previous && Date.parse(body.data.timestamp) <= Date.parse(previous.timestamp)) {
+        c.model.scoreRequests.push({ at: new Date(), status: 409 });
+        sendJson(res, 409, { error: `timestamp ${body.data.timestamp} is not after ${previous.timestamp}` });
         return true;
       }
       c.model.scoreRequests.push({ at: new Date(), status: 200 });

@@ -110,8 +110,14 @@ async function claimExclusive(pool: pg.Pool, q: LeaseQueue, worker: string, o: C
   const client = await pool.connect();
   try {
     await client.query("BEGIN");
+    // Candidates skip groups another worker holds, so a few busy groups cannot hide the rest from this claim (the
+    // inner `t` is the other row, so `pending` reads it).
     const { rows: candidates } = await client.query<{ g: string }>(
-      `SELECT (${q.group("t")}) AS g FROM ${q.table} t WHERE ${claimable(q)} ORDER BY ${q.order} LIMIT 20`,
+      `SELECT c.g FROM (SELECT (${q.group("t")}) AS g, row_number() OVER (ORDER BY ${q.order}) AS rank
+                        FROM ${q.table} t WHERE ${claimable(q)}) c
+       WHERE NOT EXISTS (SELECT 1 FROM ${q.table} t WHERE (${q.group("t")}) = c.g AND (${q.pending})
+                         AND t."leaseUntil" >= now() AND t."lockedBy" IS NOT NULL)
+       ORDER BY c.rank LIMIT 20`,
     );
     const tried = new Set<string>();
     for (const { g } of candidates) {

@@ -41,7 +41,14 @@ export async function placementDeliveries(db: Db, placementId: string): Promise<
       scoreMaximum: latest.scoreMaximum,
       activityProgress: latest.activityProgress,
       gradingProgress: latest.gradingProgress,
-      state: !platform ? "no_lms" : latest.deliveredAt ? "delivered" : latest.tries > 0 ? "retrying" : "waiting",
+      // `tries` counts a try from its start (jobs/lease-queue.ts), so a first try under way is still "waiting".
+      state: !platform
+        ? "no_lms"
+        : latest.deliveredAt
+          ? "delivered"
+          : latest.lastError !== null
+            ? "retrying"
+            : "waiting",
       tries: latest.tries,
       lastError: latest.lastError,
       nextAttemptAt: latest.deliveredAt || !platform ? null : latest.nextAttemptAt.toISOString(),

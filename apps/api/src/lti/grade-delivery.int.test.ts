@@ -1,12 +1,16 @@
 // Grade passback end to end: students launched from the test LMS take the quiz through the API, staff grade and
 // release, the outbox worker sends each grade to the LMS's score endpoint with a token from a signed client
 // assertion. A gradebook that fails for a while, or is unreachable, loses nothing; an unchanged grade is not sent
-// again; several workers at once send each grade once; a link without a platform line item gets one made.
+// again; several workers at once send each grade once; a link without a platform line item gets one made. Each
+// score of a student is newer than the last (the test LMS refuses others with 409, as Moodle does), a slow LMS does
+// not let a second worker take a stream being sent, and a score whose acknowledgement was lost is sent again.
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { ROLE, type LmsCourse, type LmsUser } from "../../../../e2e/test-lms/index.ts";
 import { closeDb, createDb } from "../db/client.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
-import { deliverDueGrades } from "./grade-delivery.ts";
+import { deliverDueGrades, type DeliveryOptions } from "./grade-delivery.ts";
+import { postScore } from "./services/ags.ts";
+import { wakeGradeDelivery } from "./start.ts";
 import { Browser, launchThroughLms, registeredLms, toolBaseOf, type Registered } from "./testing/harness.ts";
 
 let server: TestServer;
@@ -181,7 +185,9 @@ describe("grade passback", () => {
       include: { deliveries: { orderBy: { at: "asc" } } },
     });
     expect(row.deliveredAt).not.toBeNull();
-    expect(row.tries).toBe(3);
+    // Three failed tries and the one that sent it (a try counts from its claim: jobs/lease-queue.ts).
+    expect(row.tries).toBe(4);
+    expect(row.lastError).toBeNull();
     expect(row.deliveries.map((d) => [d.outcome, d.httpStatus])).toEqual([
       ["failed", 503],
       ["failed", 503],
@@ -255,5 +261,137 @@ describe("grade passback", () => {
     expect(made).toHaveLength(1);
     expect(made[0]).toMatchObject({ resourceId: "quiz:volumevisual-paper", tag: "volumevisual-quiz" });
     expect(new Set(people.map((p) => scoresOf(p.user)[0]!.lineItemId))).toEqual(new Set([made[0]!.id]));
+  });
+
+  describe("AGS timestamps", () => {
+    let tim: Person;
+    let timAttempt: string;
+    let first: { resourceLinkId: string; userId: string; createdAt: Date; scoreMaximum: number };
+    const db = () => server.ctx.db();
+    /** A released grade with the first row's createdAt, as rows written in one transaction or millisecond have. */
+    const write = (points: number) =>
+      db().gradeOutbox.create({
+        data: {
+          resourceLinkId: first.resourceLinkId,
+          userId: first.userId,
+          attemptId: timAttempt,
+          scoreGiven: points,
+          scoreMaximum: first.scoreMaximum,
+          activityProgress: "Completed",
+          gradingProgress: "FullyGraded",
+          createdAt: first.createdAt,
+        },
+      });
+    const delivered = async (id: string) => {
+      wakeGradeDelivery(db());
+      await until("the grade at the LMS", async () => {
+        const row = await db().gradeOutbox.findUniqueOrThrow({ where: { id } });
+        return row.deliveredAt !== null;
+      });
+    };
+    const times = () => scoresOf(tim.user).map((s) => Date.parse(s.timestamp));
+
+    it("sends each score of a student later than the last, even rows with one createdAt", async () => {
+      tim = await student("Tim Stamp");
+      timAttempt = await takeQuiz(tim);
+      await until("the submission", async () => (await undelivered(timAttempt)) === 0);
+      first = await db().gradeOutbox.findFirstOrThrow({ where: { attemptId: timAttempt } });
+      await delivered((await write(10)).id);
+      await delivered((await write(20)).id);
+
+      expect(scoresOf(tim.user).map((s) => s.scoreGiven)).toEqual([undefined, 10, 20]);
+      const [t0, t1, t2] = times();
+      expect(t0).toBe(first.createdAt.getTime());
+      expect(t1).toBeGreaterThan(t0!);
+      expect(t2).toBeGreaterThan(t1!);
+      const last = await db().ltiDeliveredScore.findUniqueOrThrow({
+        where: { resourceLinkId_userId: { resourceLinkId: first.resourceLinkId, userId: first.userId } },
+      });
+      expect(last.timestamp?.getTime()).toBe(t2);
+
+      // The control: the test LMS, like Moodle, refuses a score that is not newer than the one it has, so a second
+      // row sent with its own createdAt would have failed above.
+      const platform = await db().ltiPlatform.findUniqueOrThrow({ where: { id: reg.platformId } });
+      const services = await db().ltiResourceLinkServices.findUniqueOrThrow({
+        where: { resourceLinkId: first.resourceLinkId },
+      });
+      await expect(
+        postScore(db(), platform, services.lineItemUrl!, {
+          userId: tim.user.id,
+          timestamp: new Date(t2!).toISOString(),
+          scoreGiven: 30,
+          scoreMaximum: 100,
+          activityProgress: "Completed",
+          gradingProgress: "FullyGraded",
+        }),
+      ).rejects.toMatchObject({ status: 409 });
+      expect(scoresOf(tim.user)).toHaveLength(3);
+    });
+
+    it("sends a score again, newer, when the worker that sent it died before writing it down", async () => {
+      const key = { resourceLinkId: first.resourceLinkId, userId: first.userId };
+      const before = await db().ltiDeliveredScore.findUniqueOrThrow({ where: { resourceLinkId_userId: key } });
+      const row = await write(30);
+      await delivered(row.id);
+      expect(scoresOf(tim.user).at(-1)!.scoreGiven).toBe(30);
+      // Undo what the worker wrote after the LMS accepted the score: as if it had been killed right then, its
+      // lease left to run out.
+      await db().ltiGradeDelivery.deleteMany({ where: { outboxId: row.id } });
+      await db().ltiDeliveredScore.update({ where: { resourceLinkId_userId: key }, data: before });
+      await db().gradeOutbox.update({
+        where: { id: row.id },
+        data: { deliveredAt: null, lockedBy: "a worker that died", leaseUntil: new Date(Date.now() - 1000) },
+      });
+      await delivered(row.id);
+
+      expect(scoresOf(tim.user).map((s) => s.scoreGiven)).toEqual([undefined, 10, 20, 30, 30]);
+      const [, , , lost, again] = times();
+      expect(again).toBeGreaterThan(lost!);
+      const deliveries = await db().ltiGradeDelivery.findMany({ where: { outboxId: row.id } });
+      expect(deliveries.map((d) => d.outcome)).toEqual(["sent"]);
+    });
+  });
+
+  it("keeps a stream away from other workers while a slow LMS answers", async () => {
+    const decoy = await student("Dee Coy");
+    const slow = await student("Sol Slow");
+    const w = createDb(inject("databaseUrl"));
+    reg.lms.delayScores(2000);
+    try {
+      // The server's own worker sends one stream at a time: busy with the decoy's, it leaves the next to `w`.
+      const decoyAttempt = await takeQuiz(decoy);
+      const busy = () =>
+        server.ctx
+          .db()
+          .gradeOutbox.findFirst({ where: { attemptId: decoyAttempt, deliveredAt: null, lockedBy: { not: null } } });
+      await until("the server's worker on the decoy's stream", busy);
+      const slowAttempt = await takeQuiz(slow);
+      expect(await busy()).not.toBeNull();
+      const short: DeliveryOptions = { retryBaseMs: 20, retryMaxMs: 20, leaseMs: 300 };
+      let sending = true;
+      const first = deliverDueGrades(w, server.ctx.log, short, { maxStreams: 1 }).finally(() => (sending = false));
+      await until("the stream leased", () =>
+        server.ctx.db().gradeOutbox.findFirst({ where: { attemptId: slowAttempt, lockedBy: { not: null } } }),
+      );
+      // Another worker keeps trying for the two seconds the LMS takes, well past the first lease.
+      const others: number[] = [];
+      while (sending) {
+        const t = await deliverDueGrades(w, server.ctx.log, short, { maxStreams: 1 });
+        others.push(t.sent + t.unchanged + t.failed);
+        await new Promise((r) => setTimeout(r, 50));
+      }
+      expect(await first).toEqual({ sent: 1, unchanged: 0, failed: 0 });
+      expect(others.length).toBeGreaterThan(10);
+      expect(others.every((n) => n === 0)).toBe(true);
+      expect(scoresOf(slow.user)).toHaveLength(1);
+      const row = await server.ctx.db().gradeOutbox.findFirstOrThrow({
+        where: { attemptId: slowAttempt },
+        include: { deliveries: true },
+      });
+      expect(row.deliveries.map((d) => d.outcome)).toEqual(["sent"]);
+    } finally {
+      reg.lms.delayScores(0);
+      await closeDb(w);
+    }
   });
 });

@@ -1,13 +1,29 @@
 // Grade passback from the outbox (AGS 2.0 section 3.4). Submits, releases and score changes write GradeOutbox rows
-// in their own transactions (quiz/submit.ts, quiz/grading.ts); this worker sends them. Rows form one stream per
-// placement and student, and a stream is delivered whole by one worker at a time: its rows are claimed with
-// FOR UPDATE SKIP LOCKED and a transaction-scoped advisory lock on the stream, so several API processes can run
-// workers side by side. Only the newest row of a stream is sent (older ones are superseded: the LMS wants the
-// current grade), and not even that when the LMS already holds exactly that grade. A failure keeps every row, with
-// its error, for a retry after an exponential backoff; nothing is ever dropped. Each outcome is a LtiGradeDelivery
-// row the instructor sees.
+// in their own transactions (quiz/submit.ts, quiz/grading.ts); this worker sends them. The outbox is a queue of
+// jobs/lease-queue.ts: the rows of one placement and student form a stream (the queue's group), and a worker leases
+// a whole stream, so one worker at a time sends a student's grades, in order, and several API processes can run
+// workers side by side. The lease is renewed while the LMS is called and no database transaction stays open during
+// the HTTP calls; one short transaction then checks the lease is still held and writes the outcome. Only the newest
+// row of a stream is sent (older ones are superseded: the LMS wants the current grade), and not even that when the
+// LMS already holds exactly that grade. Each score's timestamp is later than the last one sent for the stream,
+// because a platform refuses or ignores a score that is not newer than the one it has. A failure keeps every row,
+// with its error, for a retry after an exponential backoff; nothing is ever dropped. Each outcome is a
+// LtiGradeDelivery row the instructor sees.
+import { randomUUID } from "node:crypto";
+import { hostname } from "node:os";
 import type pg from "pg";
 import { sql, type Db } from "../db/client.ts";
+import {
+  backoffMs,
+  claim,
+  lockHeld,
+  pgExecutor,
+  releaseForRetry,
+  renewLease,
+  startPoller,
+  type Claimed,
+  type LeaseQueue,
+} from "../jobs/lease-queue.ts";
 import type { Logger } from "../logger.ts";
 import { currentQuizVersionId, quizVersion } from "../quiz/quiz-store.ts";
 import { ensureLineItem, postScore, type Score } from "./services/ags.ts";
@@ -17,9 +33,36 @@ export interface DeliveryOptions {
   /** The first retry waits this long; each further failure doubles it, up to `retryMaxMs`. */
   retryBaseMs: number;
   retryMaxMs: number;
+  /** How long a claim on a stream lasts unless renewed (default `LEASE_MS`). */
+  leaseMs?: number;
 }
 
 export const DEFAULT_DELIVERY: DeliveryOptions = { retryBaseMs: 10_000, retryMaxMs: 60 * 60 * 1000 };
+
+/** Streams per round of the worker; a round that reaches it runs again at once. */
+const MAX_STREAMS = 50;
+
+/**
+ * A stream's lease, renewed every third of it while the LMS is called. One delivery can chain many calls of up to
+ * 15 s each (services/token.ts: a token, a 401 and a new token, line item pages) and wait for the line item lock of
+ * services/ags.ts, so no fixed lease would surely outlast it; a renewed short one does, and a stream whose worker
+ * died is taken again within a minute.
+ */
+export const LEASE_MS = 60_000;
+
+/** The outbox as a lease queue: due rows of LTI placements, one stream per (placement, student), retried forever. */
+export const GRADE_OUTBOX: LeaseQueue = {
+  name: "grade-outbox",
+  table: `"GradeOutbox"`,
+  // A placement in a course no platform launched (the demo course) has no LMS to send to.
+  pending: `t."deliveredAt" IS NULL AND EXISTS (SELECT 1 FROM "ResourceLink" r JOIN "LtiContext" c
+              ON c."courseId" = r."courseId" WHERE r.id = t."resourceLinkId")`,
+  runAfter: `"nextAttemptAt"`,
+  order: `t."nextAttemptAt", t."createdAt", t.id`,
+  group: (t) => `${t}."resourceLinkId"::text || ':' || ${t}."userId"::text`,
+  exclusiveGroups: true,
+  errorColumn: `"lastError"`,
+};
 
 interface OutboxRow {
   id: string;
@@ -31,8 +74,10 @@ interface OutboxRow {
   activityProgress: string;
   gradingProgress: string;
   createdAt: Date;
-  tries: number;
+  nextAttemptAt: Date;
 }
+
+type Payload = Pick<OutboxRow, "scoreGiven" | "scoreMaximum" | "activityProgress" | "gradingProgress">;
 
 export interface DeliveryTally {
   sent: number;
@@ -40,158 +85,123 @@ export interface DeliveryTally {
   failed: number;
 }
 
-/** The wait before retry number `tries` (1-based), with +-20% jitter so many failures do not retry in lockstep. */
-export function backoffMs(tries: number, o: DeliveryOptions): number {
-  const base = Math.min(o.retryMaxMs, o.retryBaseMs * 2 ** Math.max(0, tries - 1));
-  return Math.round(base * (0.8 + Math.random() * 0.4));
-}
-
-/** Delivers due streams until none is left (or `maxStreams`); returns what happened. */
+/** Delivers due streams until none is left (or `maxStreams`, or `stopping()`); returns what happened. */
 export async function deliverDueGrades(
   db: Db,
   log: Logger,
   options: DeliveryOptions = DEFAULT_DELIVERY,
-  maxStreams = 50,
+  run: { maxStreams?: number; stopping?: () => boolean } = {},
 ): Promise<DeliveryTally> {
   const tally: DeliveryTally = { sent: 0, unchanged: 0, failed: 0 };
-  const client = await sql(db).connect();
-  try {
-    for (let n = 0; n < maxStreams; n++) {
-      const outcome = await deliverOneStream(db, client, log, options);
-      if (outcome === null) break;
-      tally[outcome]++;
+  const worker = `grade-delivery:${hostname()}:${process.pid}:${randomUUID()}`;
+  const leaseMs = options.leaseMs ?? LEASE_MS;
+  for (let n = 0; n < (run.maxStreams ?? MAX_STREAMS) && !run.stopping?.(); n++) {
+    const claimed = await claim(sql(db), GRADE_OUTBOX, worker, { leaseMs });
+    if (claimed.length === 0) break;
+    const renewal = setInterval(() => {
+      renewLease(sql(db), GRADE_OUTBOX, ids(claimed), worker, leaseMs).catch((err: unknown) =>
+        log.warn({ err }, "could not renew the lease on a grade stream"),
+      );
+    }, leaseMs / 3);
+    renewal.unref();
+    try {
+      const outcome = await deliverStream(db, log, options, worker, claimed);
+      if (outcome) tally[outcome]++;
+    } finally {
+      clearInterval(renewal);
     }
-  } finally {
-    client.release();
   }
   return tally;
 }
 
-async function deliverOneStream(
-  db: Db,
-  client: pg.PoolClient,
-  log: Logger,
-  options: DeliveryOptions,
-): Promise<keyof DeliveryTally | null> {
-  await client.query("BEGIN");
-  try {
-    // Due rows of LTI placements only: a placement in a course no platform launched (the demo course) has no LMS.
-    const { rows: candidates } = await client.query<{ resourceLinkId: string; userId: string }>(
-      `SELECT o."resourceLinkId", o."userId" FROM "GradeOutbox" o
-       WHERE o."deliveredAt" IS NULL AND o."nextAttemptAt" <= now()
-         AND EXISTS (SELECT 1 FROM "ResourceLink" r JOIN "LtiContext" c ON c."courseId" = r."courseId"
-                     WHERE r.id = o."resourceLinkId")
-       ORDER BY o."nextAttemptAt", o."createdAt"
-       LIMIT 20
-       FOR UPDATE OF o SKIP LOCKED`,
-    );
-    let stream: { resourceLinkId: string; userId: string } | null = null;
-    const tried = new Set<string>();
-    for (const c of candidates) {
-      const key = `${c.resourceLinkId}:${c.userId}`;
-      if (tried.has(key)) continue;
-      tried.add(key);
-      const { rows } = await client.query<{ ok: boolean }>(
-        "SELECT pg_try_advisory_xact_lock(hashtextextended($1, 7)) AS ok",
-        [`grade-stream:${key}`],
-      );
-      if (rows[0]?.ok) {
-        stream = c;
-        break;
-      }
-    }
-    if (!stream) {
-      await client.query("COMMIT");
-      return null;
-    }
-    const { rows } = await client.query<OutboxRow>(
-      `SELECT id, "resourceLinkId", "userId", "attemptId", "scoreGiven", "scoreMaximum", "activityProgress",
-              "gradingProgress", "createdAt", tries
-       FROM "GradeOutbox" WHERE "resourceLinkId" = $1 AND "userId" = $2 AND "deliveredAt" IS NULL
-       ORDER BY "createdAt", id FOR UPDATE`,
-      [stream.resourceLinkId, stream.userId],
-    );
-    const outcome = await deliverRows(db, client, log, rows, options);
-    await client.query("COMMIT");
-    return outcome;
-  } catch (err) {
-    await client.query("ROLLBACK").catch(() => undefined);
-    throw err;
-  }
-}
+const ids = (rows: readonly { id: string }[]) => rows.map((r) => r.id);
 
-const samePayload = (
-  a: Pick<OutboxRow, "scoreGiven" | "scoreMaximum" | "activityProgress" | "gradingProgress">,
-  b: Pick<OutboxRow, "scoreGiven" | "scoreMaximum" | "activityProgress" | "gradingProgress">,
-) =>
+const samePayload = (a: Payload, b: Payload) =>
   a.scoreGiven === b.scoreGiven &&
   a.scoreMaximum === b.scoreMaximum &&
   a.activityProgress === b.activityProgress &&
   a.gradingProgress === b.gradingProgress;
 
-async function deliverRows(
+/** Sends a leased stream's newest row and writes the outcome; null when the lease was lost meanwhile. */
+async function deliverStream(
   db: Db,
-  client: pg.PoolClient,
   log: Logger,
-  rows: OutboxRow[],
   options: DeliveryOptions,
-): Promise<keyof DeliveryTally> {
-  const latest = rows[rows.length - 1]!;
-  const older = rows.slice(0, -1);
-  const record = (
-    outboxId: string,
-    outcome: string,
-    httpStatus: number | null,
-    message: string,
-    lineItemUrl: string | null,
-  ) =>
-    client.query(
-      `INSERT INTO "LtiGradeDelivery" (id, "outboxId", outcome, "httpStatus", message, "lineItemUrl")
-       VALUES (gen_random_uuid(), $1, $2::"LtiDeliveryOutcome", $3, $4, $5)`,
-      [outboxId, outcome, httpStatus, message, lineItemUrl],
-    );
-  const markDelivered = async () => {
-    await client.query(
-      `UPDATE "GradeOutbox" SET "deliveredAt" = now(), "lastError" = NULL WHERE id = ANY($1::uuid[])`,
-      [rows.map((r) => r.id)],
-    );
-    for (const r of older) await record(r.id, "superseded", null, "A newer grade of this student replaced it.", null);
-  };
-
-  const last = await client.query<
-    Pick<OutboxRow, "scoreGiven" | "scoreMaximum" | "activityProgress" | "gradingProgress">
-  >(
-    `SELECT "scoreGiven", "scoreMaximum", "activityProgress", "gradingProgress" FROM "LtiDeliveredScore"
+  worker: string,
+  claimed: Claimed[],
+): Promise<keyof DeliveryTally | null> {
+  const pool = sql(db);
+  const { rows } = await pool.query<OutboxRow>(
+    `SELECT id, "resourceLinkId", "userId", "attemptId", "scoreGiven", "scoreMaximum", "activityProgress",
+            "gradingProgress", "createdAt", "nextAttemptAt"
+     FROM "GradeOutbox" WHERE id = ANY($1::uuid[]) ORDER BY "createdAt", id`,
+    [ids(claimed)],
+  );
+  const latest = rows.at(-1);
+  if (!latest) return null;
+  const { rows: last } = await pool.query<Payload & { timestamp: Date | null }>(
+    `SELECT "scoreGiven", "scoreMaximum", "activityProgress", "gradingProgress", "timestamp" FROM "LtiDeliveredScore"
      WHERE "resourceLinkId" = $1 AND "userId" = $2`,
     [latest.resourceLinkId, latest.userId],
   );
-  if (last.rows[0] && samePayload(last.rows[0], latest)) {
-    await markDelivered();
-    await record(latest.id, "unchanged", null, "The LMS already has this grade; not sent again.", null);
-    return "unchanged";
+  if (last[0] && samePayload(last[0], latest)) {
+    const ended = await endStream(pool, worker, rows, async (tx, held) => {
+      await markDelivered(tx, held, latest.id);
+      await record(tx, latest.id, "unchanged", null, "The LMS already has this grade; not sent again.", null);
+    });
+    return ended ? "unchanged" : lost(log, latest);
   }
 
+  const tries = Math.max(...claimed.map((c) => c.tries));
+  const timestamp = scoreTimestamp(latest.createdAt, last[0]?.timestamp ?? null, tries);
   let lineItemUrl: string | null = null;
+  let status: number;
   try {
     const target = await deliveryTarget(db, latest);
     lineItemUrl = await ensureLineItem(db, target.platform, target.services);
     const score: Score = {
       userId: target.subject,
-      timestamp: latest.createdAt.toISOString(),
+      timestamp: timestamp.toISOString(),
       activityProgress: latest.activityProgress as Score["activityProgress"],
       gradingProgress: latest.gradingProgress as Score["gradingProgress"],
       ...(latest.scoreGiven !== null && { scoreGiven: latest.scoreGiven, scoreMaximum: latest.scoreMaximum }),
     };
-    const status = await postScore(db, target.platform, lineItemUrl, score);
-    await markDelivered();
-    await record(latest.id, "sent", status, "", lineItemUrl);
-    await client.query(
+    status = await postScore(db, target.platform, lineItemUrl, score);
+  } catch (err) {
+    const failedStatus = err instanceof ServiceError ? err.status : null;
+    const message = (err instanceof Error ? err.message : String(err)).slice(0, 1000);
+    if (!(err instanceof ServiceError)) log.error({ err, outboxId: latest.id }, "grade delivery failed unexpectedly");
+    else log.warn({ outboxId: latest.id, status: failedStatus, message }, "grade delivery failed; will retry");
+    // A line item the LMS no longer knows (deleted in its gradebook) is found or made again on the next try.
+    if (failedStatus === 404 && lineItemUrl)
+      await db.ltiResourceLinkServices.updateMany({
+        where: { resourceLinkId: latest.resourceLinkId, lineItemUrl },
+        data: { lineItemUrl: null },
+      });
+    const delayMs = backoffMs(tries, { baseMs: options.retryBaseMs, maxMs: options.retryMaxMs });
+    const ended = await endStream(pool, worker, rows, async (tx, held) => {
+      // "Retry now" pressed while this try was under way: the next try is due at once, as asked.
+      const asked = await retryAskedFor(tx, rows);
+      await releaseForRetry(pgExecutor(tx), GRADE_OUTBOX, held, worker, {
+        delayMs: asked ? 0 : delayMs,
+        error: message,
+      });
+      await record(tx, latest.id, "failed", failedStatus, message, lineItemUrl);
+    });
+    return ended ? "failed" : lost(log, latest);
+  }
+
+  const ended = await endStream(pool, worker, rows, async (tx, held) => {
+    await markDelivered(tx, held, latest.id);
+    await record(tx, latest.id, "sent", status, "", lineItemUrl);
+    await tx.query(
       `INSERT INTO "LtiDeliveredScore" ("resourceLinkId", "userId", "scoreGiven", "scoreMaximum", "activityProgress",
-                                        "gradingProgress", "deliveredAt")
-       VALUES ($1, $2, $3, $4, $5, $6, now())
+                                        "gradingProgress", "deliveredAt", "timestamp")
+       VALUES ($1, $2, $3, $4, $5, $6, now(), $7)
        ON CONFLICT ("resourceLinkId", "userId") DO UPDATE SET "scoreGiven" = EXCLUDED."scoreGiven",
          "scoreMaximum" = EXCLUDED."scoreMaximum", "activityProgress" = EXCLUDED."activityProgress",
-         "gradingProgress" = EXCLUDED."gradingProgress", "deliveredAt" = EXCLUDED."deliveredAt"`,
+         "gradingProgress" = EXCLUDED."gradingProgress", "deliveredAt" = EXCLUDED."deliveredAt",
+         "timestamp" = EXCLUDED."timestamp"`,
       [
         latest.resourceLinkId,
         latest.userId,
@@ -199,30 +209,90 @@ async function deliverRows(
         latest.scoreMaximum,
         latest.activityProgress,
         latest.gradingProgress,
+        timestamp,
       ],
     );
-    return "sent";
+  });
+  return ended ? "sent" : lost(log, latest);
+}
+
+/**
+ * The AGS timestamp of a stream's score: its row's time, but always after the last one the LMS accepted (rows
+ * written in one transaction share `createdAt`), plus a millisecond per earlier try of the stream, so that a
+ * resend after a try whose answer was lost (the worker died before writing it) is newer than what that try sent.
+ */
+function scoreTimestamp(createdAt: Date, lastSent: Date | null, tries: number): Date {
+  const after = lastSent ? lastSent.getTime() + 1 : -Infinity;
+  return new Date(Math.max(createdAt.getTime(), after) + Math.max(0, tries - 1));
+}
+
+/**
+ * Runs `end` in one short transaction if this worker still holds the stream's newest row; `held` are the rows it
+ * still holds (a row may have gone with its attempt). Returns false when the stream was lost to another worker.
+ */
+async function endStream(
+  pool: pg.Pool,
+  worker: string,
+  rows: OutboxRow[],
+  end: (tx: pg.PoolClient, held: string[]) => Promise<void>,
+): Promise<boolean> {
+  const client = await pool.connect();
+  try {
+    await client.query("BEGIN");
+    const held = await lockHeld(pgExecutor(client), GRADE_OUTBOX, ids(rows), worker);
+    if (!held.includes(rows.at(-1)!.id)) {
+      await client.query("ROLLBACK");
+      return false;
+    }
+    await end(client, held);
+    await client.query("COMMIT");
+    return true;
   } catch (err) {
-    const status = err instanceof ServiceError ? err.status : null;
-    const message = err instanceof Error ? err.message : String(err);
-    if (!(err instanceof ServiceError)) log.error({ err, outboxId: latest.id }, "grade delivery failed unexpectedly");
-    else log.warn({ outboxId: latest.id, status, message }, "grade delivery failed; will retry");
-    // A line item the LMS no longer knows (deleted in its gradebook) is found or made again on the next try.
-    if (status === 404 && lineItemUrl)
-      await db.ltiResourceLinkServices.updateMany({
-        where: { resourceLinkId: latest.resourceLinkId, lineItemUrl },
-        data: { lineItemUrl: null },
-      });
-    const tries = Math.max(...rows.map((r) => r.tries)) + 1;
-    await client.query(
-      `UPDATE "GradeOutbox" SET tries = tries + 1, "lastError" = $2,
-         "nextAttemptAt" = now() + make_interval(secs => $3::double precision / 1000)
-       WHERE id = ANY($1::uuid[])`,
-      [rows.map((r) => r.id), message.slice(0, 1000), backoffMs(tries, options)],
-    );
-    await record(latest.id, "failed", status, message.slice(0, 1000), lineItemUrl);
-    return "failed";
+    await client.query("ROLLBACK").catch(() => undefined);
+    throw err;
+  } finally {
+    client.release();
   }
+}
+
+function lost(log: Logger, latest: OutboxRow): null {
+  log.warn({ outboxId: latest.id }, "lost the lease on a grade stream while sending; another worker has it now");
+  return null;
+}
+
+async function markDelivered(tx: pg.PoolClient, held: string[], latestId: string): Promise<void> {
+  await tx.query(
+    `UPDATE "GradeOutbox" SET "deliveredAt" = now(), "lastError" = NULL, "lockedBy" = NULL, "leaseUntil" = NULL
+     WHERE id = ANY($1::uuid[])`,
+    [held],
+  );
+  for (const id of held)
+    if (id !== latestId) await record(tx, id, "superseded", null, "A newer grade of this student replaced it.", null);
+}
+
+/** Whether "retry now" (deliveries.ts `retryNow`) moved any of the rows' next try since they were read. */
+async function retryAskedFor(tx: pg.PoolClient, rows: OutboxRow[]): Promise<boolean> {
+  const { rows: now } = await tx.query<{ id: string; nextAttemptAt: Date }>(
+    `SELECT id, "nextAttemptAt" FROM "GradeOutbox" WHERE id = ANY($1::uuid[])`,
+    [ids(rows)],
+  );
+  const before = new Map(rows.map((r) => [r.id, r.nextAttemptAt.getTime()]));
+  return now.some((r) => before.has(r.id) && before.get(r.id) !== r.nextAttemptAt.getTime());
+}
+
+function record(
+  tx: pg.PoolClient,
+  outboxId: string,
+  outcome: "sent" | "unchanged" | "superseded" | "failed",
+  httpStatus: number | null,
+  message: string,
+  lineItemUrl: string | null,
+) {
+  return tx.query(
+    `INSERT INTO "LtiGradeDelivery" (id, "outboxId", outcome, "httpStatus", message, "lineItemUrl")
+     VALUES (gen_random_uuid(), $1, $2::"LtiDeliveryOutcome", $3, $4, $5)`,
+    [outboxId, outcome, httpStatus, message, lineItemUrl],
+  );
 }
 
 interface Target {
@@ -271,44 +341,34 @@ async function deliveryTarget(db: Db, row: OutboxRow): Promise<Target> {
 export interface GradeDeliveryWorker {
   /** Looks for work now instead of at the next poll. */
   wake(): void;
+  /** Stops after the stream being sent, if any. */
   stop(): Promise<void>;
 }
 
-/** Polls the outbox every `pollMs` (and whenever woken) until stopped. */
+/** Polls the outbox every `pollMs` (and whenever woken, and at once while there is work) until stopped. */
 export function startGradeDelivery(
   db: Db,
   log: Logger,
   options: DeliveryOptions & { pollMs?: number } = DEFAULT_DELIVERY,
 ): GradeDeliveryWorker {
-  const pollMs = options.pollMs ?? 2000;
-  let stopped = false;
-  let running: Promise<void> | null = null;
-  let timer: NodeJS.Timeout | null = null;
-  const run = () => {
-    if (stopped || running) return;
-    running = deliverDueGrades(db, log, options)
-      .then((t) => {
-        if (t.sent + t.failed + t.unchanged > 0) log.info(t, "grade deliveries");
-      })
-      .catch((err: unknown) => log.error({ err }, "the grade delivery worker failed; it will try again"))
-      .finally(() => {
-        running = null;
-        schedule();
-      });
-  };
-  const schedule = () => {
-    if (stopped) return;
-    if (timer) clearTimeout(timer);
-    timer = setTimeout(run, pollMs);
-    timer.unref();
-  };
-  schedule();
+  let stopping = false;
+  const poller = startPoller({
+    name: GRADE_OUTBOX.name,
+    pollMs: options.pollMs ?? 2000,
+    round: async () => {
+      const t = await deliverDueGrades(db, log, options, { stopping: () => stopping });
+      const done = t.sent + t.failed + t.unchanged;
+      if (done > 0) log.info(t, "grade deliveries");
+      // A round ends when nothing is due (failed streams wait out their backoff), unless it reached its limit.
+      return done >= MAX_STREAMS ? done : 0;
+    },
+    onError: (err) => log.error({ err }, "the grade delivery worker failed; it will try again"),
+  });
   return {
-    wake: run,
+    wake: () => poller.wake(),
     async stop() {
-      stopped = true;
-      if (timer) clearTimeout(timer);
-      await running;
+      stopping = true;
+      await poller.stop();
     },
   };
 }

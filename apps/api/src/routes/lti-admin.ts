@@ -22,13 +22,14 @@ const UUID = /^[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}$/i;
 
 export async function deliveryHealth(db: Db): Promise<DeliveryHealth> {
   const counts = await db.$queryRaw<{ pending: bigint; failing: bigint; delivered: bigint }[]>`
-    SELECT count(*) FILTER (WHERE o."deliveredAt" IS NULL AND o.tries = 0) AS pending,
-           count(*) FILTER (WHERE o."deliveredAt" IS NULL AND o.tries > 0) AS failing,
+    SELECT count(*) FILTER (WHERE o."deliveredAt" IS NULL AND o."lastError" IS NULL) AS pending,
+           count(*) FILTER (WHERE o."deliveredAt" IS NULL AND o."lastError" IS NOT NULL) AS failing,
            count(*) FILTER (WHERE o."deliveredAt" > now() - interval '24 hours') AS delivered
     FROM "GradeOutbox" o JOIN "ResourceLink" r ON r.id = o."resourceLinkId"
     JOIN "LtiContext" c ON c."courseId" = r."courseId"`;
   const failures = await db.gradeOutbox.findMany({
-    where: { deliveredAt: null, tries: { gt: 0 } },
+    // A try in progress counts its try from the claim, so a failure is a row that keeps an error.
+    where: { deliveredAt: null, lastError: { not: null } },
     orderBy: { nextAttemptAt: "asc" },
     take: 10,
     include: {
