@@ -53,8 +53,9 @@ describe("quiz images", () => {
       ).quizVersionId,
     );
     const images = quizImages(version.quiz);
-    // The paper's quiz shows a reference image in five parameter tasks and two figures in Q11, Q15 and Q21.
+    // The paper's quiz shows a reference image in six parameter tasks and two figures in Q11, Q15 and Q21.
     expect(images.map((i) => `${i.questionId}/${i.spec.name}`)).toEqual([
+      "q6/reference",
       "q10/reference",
       "q11/figure:left",
       "q11/figure:right",
@@ -101,10 +102,10 @@ describe("quiz images", () => {
     expect((await get(anonymous(server), `${base}/q12/reference.png?size=128`)).status).toBe(401);
     expect((await get(other, `${base}/q12/reference.png?size=128`)).status).toBe(404);
     expect((await get(otherCourseInstructor, `${base}/q12/reference.png?size=128`)).status).toBe(404);
-    // Q6 asks for no reference image; Q2 has none at all; Q11 has no figure "middle".
-    const q6 = await get(student, `${base}/q6/reference.png`);
-    expect(q6.status).toBe(404);
-    expect(((await q6.json()) as { error: { message: string } }).error.message).toMatch(/no reference image/);
+    // Q8 asks for no reference image; Q2 has none at all; Q11 has no figure "middle".
+    const q8 = await get(student, `${base}/q8/reference.png`);
+    expect(q8.status).toBe(404);
+    expect(((await q8.json()) as { error: { message: string } }).error.message).toMatch(/no reference image/);
     expect((await get(student, `${base}/q2/reference.png`)).status).toBe(404);
     expect((await get(student, `${base}/q11/figures/middle.png`)).status).toBe(404);
     expect((await get(student, `${base}/nope/reference.png`)).status).toBe(404);
