@@ -4,8 +4,8 @@
 import { closeSync, mkdirSync, openSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { PGlite } from "@electric-sql/pglite";
-import { PGLiteSocketServer } from "@electric-sql/pglite-socket";
 import { ConfigError } from "../config.ts";
+import { serveOverWire } from "./pglite-wire.ts";
 
 export interface EmbeddedDatabase {
   url: string;
@@ -16,11 +16,9 @@ export async function startEmbeddedPostgres(dataDir: string): Promise<EmbeddedDa
   mkdirSync(dataDir, { recursive: true });
   const releaseLock = lockDataDir(dataDir);
   const db = await PGlite.create(join(dataDir, "pglite"));
-  // PGlite runs one query at a time; the socket server multiplexes several client connections onto it.
-  const server = new PGLiteSocketServer({ db, host: "127.0.0.1", port: 0, maxConnections: 32 });
-  await server.start();
-  const address = server.getServerConn();
-  const port = Number(address.split(":").pop());
+  // PGlite runs one query at a time; the wire server multiplexes several client connections onto it.
+  const server = await serveOverWire(db, 32);
+  const port = Number(server.address.split(":").pop());
   return {
     url: `postgresql://postgres:postgres@127.0.0.1:${port}/postgres?sslmode=disable`,
     async stop() {

@@ -70,7 +70,7 @@ async function newVersion(edit: (quiz: Quiz) => void): Promise<string> {
   edit(quiz);
   const hash = `test-${Date.now()}-${Math.random()}`;
   const v = await db().quizVersion.create({
-    data: { quizId: PAPER_QUIZ, contentHash: hash, schemaVersion: 1, content: quiz as object },
+    data: { quizId: PAPER_QUIZ, contentHash: hash, schemaVersion: 1, content: quiz },
   });
   await db().quiz.update({ where: { id: PAPER_QUIZ }, data: { currentHash: hash } });
   return v.id;

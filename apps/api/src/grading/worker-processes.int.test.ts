@@ -34,7 +34,7 @@ function startWorker(databaseUrl: string): WorkerProcess {
   });
   const lines: Record<string, unknown>[] = [];
   let buffer = "";
-  child.stdout!.on("data", (d: Buffer) => {
+  child.stdout.on("data", (d: Buffer) => {
     buffer += d.toString();
     for (let nl = buffer.indexOf("\n"); nl >= 0; nl = buffer.indexOf("\n")) {
       const line = buffer.slice(0, nl);
