@@ -84,7 +84,7 @@ export async function finishGraded(
         },
         data: {
           status: "ready",
-          newPoints: graded.status === "graded" ? graded.points : null,
+          newPoints: graded.points,
           result: {
             status: graded.status,
             points: graded.points,

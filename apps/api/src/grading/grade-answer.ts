@@ -159,10 +159,8 @@ export async function gradeAnswer(q: ParameterTask, params: RenderParams, o: Gra
   const points = sum(criteria);
   const automatic = criteria.filter((c) => !c.pending);
   const max = sum(automatic.map((c) => ({ points: c.maxPoints })));
-  const feedback =
-    pending.length > 0
-      ? `The automatic grader gave ${points} of ${max} points; ${pending.map((c) => `"${c.label}"`).join(", ")} will be judged by a person.`
-      : `The automatic grader gave ${points} of ${max} points.`;
+  // What waits for a person is told by the pending criteria themselves, so this stays true once they are scored.
+  const feedback = `The automatic grader gave ${points} of the ${max} points it decides.`;
   return {
     status: pending.length > 0 ? "needs_review" : "graded",
     points,

@@ -6,6 +6,7 @@
 // as kept. Nothing changes until staff apply.
 import {
   CriterionResultSchema,
+  GradingFailureReasonSchema,
   scoreChoice,
   type Question,
   type Regrade,
@@ -36,6 +37,14 @@ function gradingContent(q: Question): unknown {
 }
 
 const regradable = (q: Question) => q.kind !== "text";
+
+/** A failed item's reason, stored as "<reason>: <detail>". */
+function failureOf(stored: string | null): Regrade["items"][number]["failure"] {
+  if (!stored) return null;
+  const at = stored.indexOf(": ");
+  const reason = GradingFailureReasonSchema.safeParse(at < 0 ? stored : stored.slice(0, at));
+  return reason.success ? { reason: reason.data, detail: at < 0 ? "" : stored.slice(at + 2) } : null;
+}
 
 /** The stored result of a preview item, applied as it is. */
 const ResultSchema = z.object({
@@ -169,7 +178,9 @@ export async function regradeView(db: Db, placementId: string, regradeId: string
       const a = attempts.get(i.attemptId)!;
       const now = current.get(`${i.attemptId}/${i.questionId}`);
       const kept = r.status === "applied" ? i.oldSource === "staff" : now?.source === "staff";
-      const changes = i.status === "ready" && !kept && i.newPoints !== i.oldPoints;
+      const result = ResultSchema.safeParse(i.result);
+      const newStatus = result.success ? result.data.status : null;
+      const changes = i.status === "ready" && !kept && (i.newPoints !== i.oldPoints || newStatus === "needs_review");
       return {
         attemptId: i.attemptId,
         attemptNumber: a.number,
@@ -179,9 +190,10 @@ export async function regradeView(db: Db, placementId: string, regradeId: string
         oldPoints: i.oldPoints,
         oldSource: i.oldSource,
         newPoints: i.newPoints,
+        newStatus,
         kept,
         changes,
-        reason: i.reason,
+        failure: failureOf(i.reason),
       };
     })
     .sort(

@@ -1,5 +1,6 @@
 // Quiz placements as the API shows them, the instructor's settings for them, and accommodations.
 import type {
+  QuestionCounts,
   Accommodation,
   AccommodationInput,
   Placement,
@@ -128,6 +129,27 @@ export async function deleteAccommodation(db: Db, p: PlacementRow, userId: strin
   });
 }
 
+/** Per attempt: questions waiting for the grader, waiting for a person's review, and answers whose grading failed. */
+export async function questionCounts(db: Db, attemptIds: string[]): Promise<(attemptId: string) => QuestionCounts> {
+  const waiting = await db.questionScore.groupBy({
+    by: ["attemptId", "status"],
+    where: { attemptId: { in: attemptIds }, status: { not: "graded" } },
+    _count: true,
+  });
+  const failed = await db.gradingJob.groupBy({
+    by: ["attemptId"],
+    where: { attemptId: { in: attemptIds }, status: "failed", regradeId: null },
+    _count: true,
+  });
+  const count = (attemptId: string, status: string) =>
+    waiting.find((w) => w.attemptId === attemptId && w.status === status)?._count ?? 0;
+  return (attemptId) => ({
+    pending: count(attemptId, "pending"),
+    needsReview: count(attemptId, "needs_review"),
+    gradingFailed: failed.find((f) => f.attemptId === attemptId)?._count ?? 0,
+  });
+}
+
 export async function staffAttemptList(db: Db, placementId: string): Promise<StaffAttempt[]> {
   await submitOverdue(db, { placementId });
   const rows = await db.attempt.findMany({
@@ -135,5 +157,13 @@ export async function staffAttemptList(db: Db, placementId: string): Promise<Sta
     orderBy: [{ startedAt: "asc" }],
     include: { user: { select: { id: true, displayName: true } } },
   });
-  return rows.map((a) => ({ ...attemptSummary(a, true), student: { id: a.user.id, displayName: a.user.displayName } }));
+  const counts = await questionCounts(
+    db,
+    rows.map((a) => a.id),
+  );
+  return rows.map((a) => ({
+    ...attemptSummary(a, true),
+    student: { id: a.user.id, displayName: a.user.displayName },
+    questions: counts(a.id),
+  }));
 }

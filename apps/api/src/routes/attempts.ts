@@ -18,6 +18,7 @@ import { isStaff } from "../quiz/access.ts";
 import { answerRecord } from "../quiz/answers-read.ts";
 import { attemptSummary, attemptView, readAttemptFor } from "../quiz/attempts.ts";
 import { releaseScores, scoreQuestion } from "../quiz/grading.ts";
+import { questionCounts } from "../quiz/placements.ts";
 import { scoresOf } from "../quiz/score-views.ts";
 import { quizVersion } from "../quiz/quiz-store.ts";
 import { saveAnswer } from "../quiz/save-answer.ts";
@@ -96,15 +97,21 @@ export function attemptRoutes(ctx: AppContext): Router {
     errors: [404],
     handler: async ({ auth, params }) => {
       const a = await readAttemptFor(db(), auth, params.attemptId);
-      const [{ quiz }, answers, scores, student] = await Promise.all([
+      const [{ quiz }, answers, scores, student, counts] = await Promise.all([
         quizVersion(db(), a.quizVersionId),
         db().answer.findMany({ where: { attemptId: a.id }, orderBy: { questionId: "asc" } }),
         scoresOf(db(), a.id),
         db().user.findUniqueOrThrow({ where: { id: a.userId }, select: { id: true, displayName: true } }),
+        questionCounts(db(), [a.id]),
       ]);
       return {
         status: 200 as const,
-        body: { attempt: { ...attemptSummary(a, true), student }, quiz, answers: answers.map(answerRecord), scores },
+        body: {
+          attempt: { ...attemptSummary(a, true), student, questions: counts(a.id) },
+          quiz,
+          answers: answers.map(answerRecord),
+          scores,
+        },
       };
     },
   });

@@ -106,6 +106,7 @@ export const GradingStatusSchema = z.object({
     .nullable(),
   /** Grading workers seen in the last minute (on any placement). */
   workersAlive: z.number().int(),
+  /** The newest 200 failed answers (`failed` counts them all). */
   failedJobs: z.array(
     z.object({
       job: GradingJobViewSchema,
@@ -137,11 +138,14 @@ export const RegradeItemSchema = z.object({
   state: z.enum(["pending", "ready", "failed"]),
   oldPoints: z.number().nullable(),
   oldSource: ScoreSourceSchema.nullable(),
+  /** The new grading's points, and its status: `needs_review` while a manual criterion waits for a person. */
   newPoints: z.number().nullable(),
+  newStatus: z.enum(["pending", "needs_review", "graded"]).nullable(),
   /** A person scored this question: a regrade shows what the rubric would give, and keeps the person's score. */
   kept: z.boolean(),
   changes: z.boolean(),
-  reason: z.string().nullable(),
+  /** Why the grader could not grade it (a `failed` item), and what went wrong in words. */
+  failure: z.object({ reason: GradingFailureReasonSchema, detail: z.string() }).nullable(),
 });
 export type RegradeItem = z.output<typeof RegradeItemSchema>;
 
@@ -176,7 +180,18 @@ export const RegradeListSchema = z.object({
 });
 export type RegradeList = z.output<typeof RegradeListSchema>;
 
-export const StaffAttemptSchema = AttemptSummarySchema.extend({ student: StudentRefSchema });
+/** How many questions of a submitted attempt wait for the grader, for a person's review, or failed grading. */
+export const QuestionCountsSchema = z.object({
+  pending: z.number().int(),
+  needsReview: z.number().int(),
+  gradingFailed: z.number().int(),
+});
+export type QuestionCounts = z.output<typeof QuestionCountsSchema>;
+
+export const StaffAttemptSchema = AttemptSummarySchema.extend({
+  student: StudentRefSchema,
+  questions: QuestionCountsSchema,
+});
 export type StaffAttempt = z.output<typeof StaffAttemptSchema>;
 
 export const StaffAttemptListSchema = z.object({ attempts: z.array(StaffAttemptSchema) });
