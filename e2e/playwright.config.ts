@@ -37,6 +37,8 @@ export default defineConfig({
       LOG_LEVEL: "warn",
       DEV_SIGNIN: "on",
       NODE_ENV: "test",
+      // One grading worker, as `npm start` runs: parameter answers are graded for real (tests/grading).
+      GRADER_WORKERS: "1",
       ...(process.env["DATABASE_URL"] ? { DATABASE_URL: process.env["DATABASE_URL"] } : { DATA_DIR: ".data/e2e" }),
     },
   },

@@ -160,7 +160,8 @@ test("a student takes the paper quiz from start to submit; every answer is in Po
   expect(final.attempt).toEqual(after.attempt);
   expect(final.answers).toEqual(saved.answers);
 
-  // Scored on the server at submit, as the YAML's keys imply; text and parameter answers wait for grading.
+  // Scored on the server at submit, as the YAML's keys imply; text answers wait for a person, parameter answers go
+  // to the automatic grader (tests/grading follows one to its score).
   expect(
     (await request.post("/api/dev/sign-in", { data: { name: uniqueName("Ines"), role: "instructor" } })).ok(),
   ).toBe(true);
@@ -171,7 +172,8 @@ test("a student takes the paper quiz from start to submit; every answer is in Po
   expect(score("q7")).toMatchObject({ status: "graded", points: 0, source: "auto" });
   expect(score("q5")).toMatchObject({ status: "graded", points: 33.333, source: "auto" });
   expect(score("q1")).toMatchObject({ status: "pending", points: null });
-  expect(score("q10")).toMatchObject({ status: "pending", points: null });
+  expect(["pending", "graded"]).toContain(score("q10")?.status);
+  expect([null, "grader"]).toContain(score("q10")?.source);
   expect(score("q4")).toMatchObject({ status: "graded", points: 0 });
 
   // The student's browser got no key, rubric or reference parameter; the staff reply has them (the check works).

@@ -1,25 +1,15 @@
 // Every student's attempts at this placement (GET /api/placements/:id/attempts), with what staff do to them:
-// grade by hand, release the scores (one attempt, or every fully graded one), and close a running attempt.
+// grade (the grader's results and by hand), release the scores (one attempt, or every fully graded one), and close
+// a running attempt.
 import type { Quiz, StaffAttempt } from "@volumevisual/quiz-schema";
 import { useState } from "react";
 import { closeAttempt, releaseAttempt, releasePlacement } from "../quiz/api/quiz-api.ts";
+import { formatPoints } from "../lib/format/numbers.ts";
 import { formatInstant } from "../quiz/intro/format-settings.ts";
 import { AttemptGrader } from "./AttemptGrader.tsx";
+import { gradingText, statusText } from "./attempt-status.ts";
 
 const when = (iso: string | null) => (iso ? formatInstant(iso) : "—");
-
-function statusText(a: StaffAttempt): string {
-  if (a.status === "in_progress") return "Running";
-  const how =
-    a.submitReason === "deadline" ? " (time ran out)" : a.submitReason === "staff" ? " (closed by staff)" : "";
-  return `Submitted${how}`;
-}
-
-function gradingText(a: StaffAttempt): string {
-  if (a.status === "in_progress") return "—";
-  if (a.releasedAt) return "Released";
-  return a.gradingState === "graded" ? "Graded, not released" : "Waiting for grading";
-}
 
 export function AttemptsSection(props: {
   placementId: string;
@@ -99,7 +89,7 @@ export function AttemptsSection(props: {
                     <td>{a.deadlineAt ? when(a.deadlineAt) : "none"}</td>
                     <td>{when(a.submittedAt)}</td>
                     <td>{gradingText(a)}</td>
-                    <td>{a.score === null ? "—" : `${a.score} / ${a.maxScore}`}</td>
+                    <td>{a.score === null ? "—" : `${formatPoints(a.score)} / ${formatPoints(a.maxScore)}`}</td>
                     <td className="vv-admin__actions">
                       <button
                         type="button"

@@ -1,6 +1,7 @@
-// Attempts allowed, time limit and due date of a placement (PUT /api/placements/:id/settings). Each is the quiz's
-// own value, "none", or this placement's value; a change applies to attempts already running (their deadlines
-// are recomputed on the server). The due date is entered and shown in the browser's time zone, named beside it.
+// Attempts allowed, time limit, due date and release policy of a placement (PUT /api/placements/:id/settings).
+// The first three are each the quiz's own value, "none", or this placement's value; a change applies to attempts
+// already running (their deadlines are recomputed on the server). The due date is entered and shown in the
+// browser's time zone, named beside it. Only instructors save; TAs see the form read-only.
 import type { Placement, PlacementOverrides, QuizSettings } from "@volumevisual/quiz-schema";
 import { type FormEvent, type ReactNode, useId, useState } from "react";
 import { putPlacementSettings } from "../quiz/api/quiz-api.ts";
@@ -11,6 +12,7 @@ import {
   timeZoneLabel,
   toLocalInput,
 } from "../quiz/intro/format-settings.ts";
+import { ReleasePolicyField } from "./ReleasePolicyField.tsx";
 
 type Mode = "quiz" | "none" | "set";
 
@@ -83,6 +85,7 @@ export function SettingsForm(props: {
   const [attempts, setAttempts] = useState(() => initial(o.attemptsAllowed, String));
   const [limit, setLimit] = useState(() => initial(o.timeLimitMinutes, String));
   const [due, setDue] = useState(() => initial(o.dueAt, (v) => toLocalInput(String(v))));
+  const [release, setRelease] = useState(props.placement.settings.releasePolicy);
   const [errors, setErrors] = useState<Record<string, string>>({});
   const [busy, setBusy] = useState(false);
   const [result, setResult] = useState<{ ok: boolean; text: string } | null>(null);
@@ -91,7 +94,7 @@ export function SettingsForm(props: {
   const zone = timeZoneLabel();
 
   function overrides(): PlacementOverrides | null {
-    const next: PlacementOverrides = {};
+    const next: PlacementOverrides = { releasePolicy: release };
     const errs: Record<string, string> = {};
     const int = (
       s: FieldState,
@@ -149,7 +152,11 @@ export function SettingsForm(props: {
         {effective.timeLimitMinutes === null
           ? "no time limit"
           : `a time limit of ${formatMinutes(effective.timeLimitMinutes)}`}
-        ; {effective.dueAt === null ? "no due date" : `due ${formatInstant(effective.dueAt)}`}.
+        ; {effective.dueAt === null ? "no due date" : `due ${formatInstant(effective.dueAt)}`};{" "}
+        {effective.releasePolicy === "auto"
+          ? "scores are released once an attempt is fully graded"
+          : "scores wait for staff to release them"}
+        .
       </p>
       <form onSubmit={(e) => void save(e)} className="vv-admin__form" noValidate>
         <OverrideField
@@ -217,6 +224,7 @@ export function SettingsForm(props: {
             />
           )}
         />
+        <ReleasePolicyField value={release} onChange={setRelease} disabled={disabled} />
         <p className="vv-muted">
           At the due date no attempt can start, and running attempts are submitted. Times are in your time zone, {zone};
           students see the due date in theirs.

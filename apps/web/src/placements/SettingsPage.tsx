@@ -1,13 +1,18 @@
-// The instructor's page for one quiz placement, /placements/<placementId>/settings (issue 6, item 6), where an LTI
-// launch sends instructors and TAs: the attempts allowed, time limit and due date (each the quiz's own value,
-// none, or a value of this placement's), extra time and attempts for individual students (applied to attempts
-// already running), the students' attempts with scoring by hand and release, and the LMS grade deliveries.
-// A simple version; the grading dashboard comes later.
+// The instructor's page for one quiz placement, /placements/<placementId>/settings, where an LTI launch sends
+// instructors and TAs: the attempts allowed, time limit, due date (each the quiz's own value, none, or a value of
+// this placement's) and release policy; extra time and attempts for individual students (applied to attempts
+// already running); the automatic grader's queue; the students' attempts with the grader's results, scoring by
+// hand and release; regrades; and the LMS grade deliveries.
+import { useMemo } from "react";
 import { Link } from "../router/router.tsx";
 import { quizPath } from "../router/routes.ts";
 import { AccommodationsSection } from "./AccommodationsSection.tsx";
 import { AttemptsSection } from "./AttemptsSection.tsx";
 import { GradePassbackSection } from "./GradePassbackSection.tsx";
+import { AutomaticGradingSection } from "./grading/AutomaticGradingSection.tsx";
+import { useGradingStatus } from "./grading/use-grading-status.ts";
+import { questionTitles } from "./question-titles.ts";
+import { RegradeSection } from "./regrade/RegradeSection.tsx";
 import { SettingsForm } from "./SettingsForm.tsx";
 import { usePlacementAdmin } from "./use-placement-admin.ts";
 import "../quiz/quiz.css";
@@ -15,6 +20,10 @@ import "./placements.css";
 
 export default function SettingsPage({ placementId }: { placementId: string }) {
   const { state, update, reloadAttempts } = usePlacementAdmin(placementId);
+  // The grader's progress shows in the attempts list (totals, failures), so each change reloads the attempts.
+  const grading = useGradingStatus(placementId, () => void reloadAttempts().catch(() => undefined));
+  const quiz = state.status === "ready" ? state.data.quiz : null;
+  const titleOf = useMemo(() => questionTitles(quiz ?? { questions: [] }), [quiz]);
   if (state.status === "loading")
     return (
       <main id="main" className="vv-page vv-admin">
@@ -60,11 +69,22 @@ export default function SettingsPage({ placementId }: { placementId: string }) {
         canEdit={instructor}
         onChanged={() => void reloadAttempts()}
       />
+      <AutomaticGradingSection placementId={placementId} grading={grading} titleOf={titleOf} />
       <AttemptsSection
         placementId={placementId}
         quiz={data.quiz}
         attempts={data.attempts}
-        onChanged={() => void reloadAttempts()}
+        onChanged={() => {
+          void reloadAttempts();
+          void grading.reload();
+        }}
+      />
+      <RegradeSection
+        placementId={placementId}
+        quiz={data.quiz}
+        canEdit={instructor}
+        titleOf={titleOf}
+        onApplied={() => void reloadAttempts()}
       />
       <GradePassbackSection placementId={placementId} />
     </main>

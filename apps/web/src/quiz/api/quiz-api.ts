@@ -1,16 +1,22 @@
 // The quiz player's and the settings page's calls to the API (apps/api routes/placements.ts, attempts.ts,
-// quiz-images.ts). Every reply is parsed with the shared schemas once, here; errors become HttpError with the
+// grading.ts, quiz-images.ts). Every reply is parsed with the shared schemas once, here; errors become HttpError with the
 // server's code and message ({ "error": { "code", "message" } }).
 import {
   AccommodationListSchema,
   AccommodationSchema,
   AttemptSummarySchema,
   AttemptViewSchema,
+  GradingStatusSchema,
   PlacementSchema,
   QuestionScoreSchema,
   QuizSchema,
+  RegradeListSchema,
+  RegradeRequestSchema,
+  RegradeSchema,
   ReleaseResultSchema,
+  RetryResultSchema,
   SavedAnswerSchema,
+  ScoreHistorySchema,
   SessionInfoSchema,
   StaffAttemptListSchema,
   StaffAttemptViewSchema,
@@ -168,8 +174,8 @@ export async function deleteAccommodation(placementId: string, userId: string): 
 export const fetchStaffAttempts = async (placementId: string) =>
   (await call(StaffAttemptListSchema, "GET", `/api/placements/${enc(placementId)}/attempts`)).body.attempts;
 
-export const fetchAttemptReview = async (attemptId: string) =>
-  (await call(StaffAttemptViewSchema, "GET", `/api/attempts/${enc(attemptId)}/review`)).body;
+export const fetchAttemptReview = async (attemptId: string, signal?: AbortSignal) =>
+  (await call(StaffAttemptViewSchema, "GET", `/api/attempts/${enc(attemptId)}/review`, undefined, signal)).body;
 
 export const putScore = async (attemptId: string, questionId: string, input: ScoreInput) =>
   (await call(QuestionScoreSchema, "PUT", `/api/attempts/${enc(attemptId)}/scores/${enc(questionId)}`, input)).body;
@@ -191,6 +197,43 @@ export const closeAttempt = submitAttempt;
 
 export const fetchQuizForStaff = async (placementId: string) =>
   (await call(QuizSchema, "GET", `/api/placements/${enc(placementId)}/quiz`)).body;
+
+// Staff: the automatic grader (apps/api routes/grading.ts).
+
+const placementBase = (placementId: string) => `/api/placements/${enc(placementId)}`;
+
+export const fetchGradingStatus = async (placementId: string, signal?: AbortSignal) =>
+  (await call(GradingStatusSchema, "GET", `${placementBase(placementId)}/grading`, undefined, signal)).body;
+
+/** Every failed grading job of the placement, queued again. */
+export const retryPlacementGrading = async (placementId: string) =>
+  (await call(RetryResultSchema, "POST", `${placementBase(placementId)}/grading/retry`)).body;
+
+export const retryGradingJob = async (jobId: string) =>
+  (await call(RetryResultSchema, "POST", `/api/grading-jobs/${enc(jobId)}/retry`)).body;
+
+export const fetchScoreHistory = async (attemptId: string, questionId: string, signal?: AbortSignal) =>
+  (await call(ScoreHistorySchema, "GET", `${attemptBase(attemptId, questionId)}/history`, undefined, signal)).body
+    .changes;
+
+export const fetchRegrades = async (placementId: string, signal?: AbortSignal) =>
+  (await call(RegradeListSchema, "GET", `${placementBase(placementId)}/regrades`, undefined, signal)).body;
+
+/** A regrade's preview (201); nothing changes until it is applied. */
+export const createRegrade = async (placementId: string, request: z.input<typeof RegradeRequestSchema>) =>
+  (await call(RegradeSchema, "POST", `${placementBase(placementId)}/regrades`, RegradeRequestSchema.parse(request)))
+    .body;
+
+export const fetchRegrade = async (placementId: string, regradeId: string, signal?: AbortSignal) =>
+  (await call(RegradeSchema, "GET", `${placementBase(placementId)}/regrades/${enc(regradeId)}`, undefined, signal))
+    .body;
+
+/** Instructors only; a 409 when the preview is not ready (or was applied or cancelled meanwhile). */
+export const applyRegrade = async (placementId: string, regradeId: string) =>
+  (await call(RegradeSchema, "POST", `${placementBase(placementId)}/regrades/${enc(regradeId)}/apply`)).body;
+
+export const cancelRegrade = async (placementId: string, regradeId: string) =>
+  (await call(RegradeSchema, "POST", `${placementBase(placementId)}/regrades/${enc(regradeId)}/cancel`)).body;
 
 export const fetchSessionInfo = async () => (await call(SessionInfoSchema, "GET", "/api/session")).body;
 

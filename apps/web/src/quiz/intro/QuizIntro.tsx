@@ -1,5 +1,5 @@
 // Before an attempt: what the quiz is, how long it takes, when it is due (with the time zone), the attempts left,
-// and the Start button. Staff who open the student's page are sent to the settings page instead.
+// when scores are shown, and the Start button. Staff who open the student's page are sent to the settings page instead.
 import type { Placement } from "@volumevisual/quiz-schema";
 import { Link } from "../../router/router.tsx";
 import { Markdown } from "../text/Markdown.tsx";
@@ -29,6 +29,12 @@ export function QuizFacts({ placement }: { placement: Placement }) {
       <dd>
         {s.attemptsAllowed === null ? "Unlimited" : s.attemptsAllowed + (placement.me?.extraAttempts ?? 0)}
         {placement.me && placement.me.attemptsLeft !== null && <> ({placement.me.attemptsLeft} left)</>}
+      </dd>
+      <dt>Scores</dt>
+      <dd>
+        {s.releasePolicy === "auto"
+          ? "Shown to you as soon as every answer of your attempt is graded"
+          : "Shown to you when your instructor releases them"}
       </dd>
     </dl>
   );

@@ -1,6 +1,6 @@
-// The Q&A panel (paper Figure 5: it takes the IR panel's place): the question, its images, the answer, and the way
-// to the previous and next question. Moving to another question puts the keyboard focus on its heading, so a
-// screen reader reads the new question.
+// The Q&A panel (paper Figure 5: it takes the IR panel's place): the question, its images, the answer (with what a
+// parameter task is graded on), and the way to the previous and next question. Moving to another question puts the
+// keyboard focus on its heading, so a screen reader reads the new question.
 import type { StudentQuestion } from "@volumevisual/quiz-schema";
 import { useEffect, useId, useRef } from "react";
 import { Markdown } from "../text/Markdown.tsx";
@@ -8,6 +8,7 @@ import { isAnswered, questionLabel } from "../state/answered.ts";
 import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
 import { AnswerInput } from "./AnswerInput.tsx";
+import { GradedAspects } from "./GradedAspects.tsx";
 import { QuestionImages } from "./QuestionImages.tsx";
 
 export function QaPanel({ question }: { question: StudentQuestion }) {
@@ -43,6 +44,7 @@ export function QaPanel({ question }: { question: StudentQuestion }) {
         <Markdown source={question.prompt} className="vv-qa__prompt vv-prose" />
         <QuestionImages question={question} attemptId={attemptId} />
         <AnswerInput question={question} />
+        {question.kind === "parameter-task" && <GradedAspects aspects={question.gradedAspects} />}
       </div>
       <footer className="vv-qa__footer">
         <button type="button" className="vv-button" disabled={index <= 0} onClick={() => session.step(-1)}>

@@ -1,11 +1,21 @@
 // What the student answered, read-only: the options with their choice (and, when revealed after release, the
-// correct ones), the text, or a server-rendered picture of the saved rendering parameters.
-import type { StudentQuestion } from "@volumevisual/quiz-schema";
+// correct ones), the text, or for a rendering the grader's images once released (a server-rendered picture of the
+// saved rendering parameters before that, or where the grader kept none).
+import type { GradedImages, StudentQuestion } from "@volumevisual/quiz-schema";
 import { renderImageUrl } from "@volumevisual/renderer/core";
 import { referenceImageUrl } from "../api/quiz-api.ts";
 import { useQuiz } from "../state/quiz-slice.ts";
+import { GradedImagesView } from "./GradedImagesView.tsx";
 
-export function AnswerSummary({ question, correct }: { question: StudentQuestion; correct: string[] | null }) {
+export function AnswerSummary({
+  question,
+  correct,
+  images = null,
+}: {
+  question: StudentQuestion;
+  correct: string[] | null;
+  images?: GradedImages | null;
+}) {
   const value = useQuiz((s) => s.answers[question.id]);
   const attemptId = useQuiz((s) => s.view?.attempt.id ?? "");
   if (question.kind === "single-choice" || question.kind === "multiple-choice") {
@@ -47,6 +57,13 @@ export function AnswerSummary({ question, correct }: { question: StudentQuestion
       </div>
     );
   }
+  if (images)
+    return (
+      <div className="vv-review__answer">
+        <h3>Your answer, as the grader rendered it</h3>
+        <GradedImagesView images={images} />
+      </div>
+    );
   const params = value?.kind === "parameter-task" ? value.params : null;
   const mode = question.scene.panel === "ir" || question.referenceImage === "ir" ? "ir" : "dvr";
   return (

@@ -1,9 +1,10 @@
 // A submitted attempt (issue 6, item 3): before release, "submitted, waiting for grading" with the answers as
 // saved (the API gives students no score before release: AttemptSummary.score and AttemptView.results are null);
-// after release, the score and, per question, the points, the feedback and the rubric criteria, and where the quiz
-// reveals them the correct options and the explanation. The student's other attempts and, where attempts are
-// left, the way to start another.
-import type { AttemptSummary, QuestionResult, StudentQuestion } from "@volumevisual/quiz-schema";
+// after release, the score and, per question, the points, the feedback, the rubric criteria with what was found,
+// the grader's images of a rendering, and where the quiz reveals them the correct options and the explanation. The
+// student's other attempts and, where attempts are left, the way to start another.
+import type { AttemptSummary, QuestionResult, ReleasePolicy, StudentQuestion } from "@volumevisual/quiz-schema";
+import { formatPoints } from "../../lib/format/numbers.ts";
 import { formatInstant } from "../intro/format-settings.ts";
 import { startBlocker } from "../intro/QuizIntro.tsx";
 import { QuizNotices } from "../player/QuizNotices.tsx";
@@ -13,9 +14,9 @@ import { useQuizSession } from "../state/session-context.tsx";
 import { AnswerSummary } from "./AnswerSummary.tsx";
 import { Markdown } from "../text/Markdown.tsx";
 
-const points = (n: number) => (Number.isInteger(n) ? String(n) : n.toFixed(1));
+const points = formatPoints;
 
-function Status({ attempt }: { attempt: AttemptSummary }) {
+function Status({ attempt, releasePolicy }: { attempt: AttemptSummary; releasePolicy: ReleasePolicy }) {
   const submitted = attempt.submittedAt ? formatInstant(attempt.submittedAt) : "";
   const how =
     attempt.submitReason === "deadline"
@@ -43,7 +44,11 @@ function Status({ attempt }: { attempt: AttemptSummary }) {
         Submitted{how} on {submitted}.{" "}
         {attempt.gradingState === "graded"
           ? "It has been graded; you will see your scores and feedback here once your instructor releases them."
-          : "Choice questions are scored at once; text and rendering answers are graded by your instructor's team and the automatic grader. You will see your scores and feedback here once they are released."}
+          : `Choice questions are scored at once; text and rendering answers are graded by your instructor's team and the automatic grader. ${
+              releasePolicy === "auto"
+                ? "You will see your scores and feedback here as soon as every answer is graded."
+                : "You will see your scores and feedback here once they are released."
+            }`}
       </p>
     </div>
   );
@@ -72,7 +77,7 @@ function QuestionReview({
         <summary>The question</summary>
         <Markdown source={question.prompt} className="vv-prose" />
       </details>
-      <AnswerSummary question={question} correct={result?.correctOptionIds ?? null} />
+      <AnswerSummary question={question} correct={result?.correctOptionIds ?? null} images={result?.images ?? null} />
       {result && (
         <div className="vv-review__feedback">
           {result.criteria.length > 0 && (
@@ -90,7 +95,11 @@ function QuestionReview({
                   <tr key={c.id}>
                     <th scope="row">{c.label}</th>
                     <td>
-                      {points(c.points)} / {points(c.maxPoints)}
+                      {c.pending ? (
+                        <span className="vv-criteria__pending">judged by a person, not scored yet</span>
+                      ) : (
+                        `${points(c.points)} / ${points(c.maxPoints)}`
+                      )}
                     </td>
                     <td>{c.comment}</td>
                   </tr>
@@ -132,7 +141,7 @@ export function AttemptReview() {
         {quiz.title}: attempt {attempt.number}
       </h1>
       <QuizNotices />
-      <Status attempt={attempt} />
+      <Status attempt={attempt} releasePolicy={placement?.settings.releasePolicy ?? "hold"} />
       <div className="vv-review__actions">
         {attempt.releasedAt === null && (
           <button type="button" className="vv-button" onClick={() => void session.review(attempt.id)}>

@@ -1,0 +1,82 @@
+// A student's answer as staff review it: the options chosen (and the correct ones), the text, or for a parameter
+// task the grader's three images. Until the grader has rendered the answer, the server renders the saved
+// parameters instead (the /api/render image the study component uses without WebGL2), said so in its caption.
+import type { AnswerValue, GradedImages, ParameterTask, Question, RenderParams } from "@volumevisual/quiz-schema";
+import { renderImageUrl } from "@volumevisual/renderer/core";
+import { referenceImageUrl } from "../../quiz/api/quiz-api.ts";
+import { GradedImagesView } from "../../quiz/results/GradedImagesView.tsx";
+
+function ServerRendering(props: { attemptId: string; question: ParameterTask; params: RenderParams }) {
+  const q = props.question;
+  const mode = q.scene.panel === "ir" || q.referenceImage === "ir" ? "ir" : "dvr";
+  return (
+    <>
+      <p className="vv-muted">
+        The grader has no images of this answer yet; until it has, the server renders the saved parameters.
+      </p>
+      <div className="vv-quiz-figures">
+        <figure className="vv-quiz-figure">
+          <img
+            src={renderImageUrl(props.params, { mode, width: 256, height: 256 })}
+            alt="The student's rendering"
+            width={256}
+            height={256}
+          />
+          <figcaption>
+            The student&apos;s rendering ({mode.toUpperCase()}), rendered by the server, not the grader
+          </figcaption>
+        </figure>
+        {q.referenceImage !== "none" && (
+          <figure className="vv-quiz-figure">
+            <img
+              src={referenceImageUrl(props.attemptId, q.id, 256)}
+              alt="The reference image"
+              width={256}
+              height={256}
+            />
+            <figcaption>Reference</figcaption>
+          </figure>
+        )}
+      </div>
+    </>
+  );
+}
+
+export function AnswerView(props: {
+  attemptId: string;
+  question: Question;
+  value: AnswerValue | null;
+  images: GradedImages | null;
+}) {
+  const { question, value } = props;
+  if (question.kind === "parameter-task" && props.images) return <GradedImagesView images={props.images} />;
+  if (!value) return <p className="vv-muted">No answer was saved.</p>;
+  switch (value.kind) {
+    case "text":
+      return value.text.trim() ? <p className="vv-review__text">{value.text}</p> : <p className="vv-muted">Empty.</p>;
+    case "single-choice":
+    case "multiple-choice": {
+      if (question.kind !== "single-choice" && question.kind !== "multiple-choice") return null;
+      const chosen = value.kind === "single-choice" ? (value.optionId ? [value.optionId] : []) : value.optionIds;
+      const correct = question.kind === "single-choice" ? [question.correct] : question.correct;
+      return (
+        <ul className="vv-review__options">
+          {question.options.map((o) => (
+            <li key={o.id} data-correct={correct.includes(o.id)}>
+              <span aria-hidden="true">{chosen.includes(o.id) ? "☑" : "☐"}</span> {o.text}
+              <span className="vv-review__mark">
+                {[chosen.includes(o.id) ? "chosen" : null, correct.includes(o.id) ? "correct" : null]
+                  .filter(Boolean)
+                  .map((m) => ` (${m})`)
+                  .join("")}
+              </span>
+            </li>
+          ))}
+        </ul>
+      );
+    }
+    case "parameter-task":
+      if (question.kind !== "parameter-task") return null;
+      return <ServerRendering attemptId={props.attemptId} question={question} params={value.params} />;
+  }
+}
