@@ -2,7 +2,7 @@
 // under a ramp from yellow to red of each pixel's CIEDE2000 difference between the two renderings. Perceptual
 // difference rather than per-channel error, so that what is marked is what a person would see as different.
 import type { RgbaImage } from "@volumevisual/renderer/core";
-import { ciede2000, srgbToLab } from "./ciede2000.ts";
+import { ciede2000, srgbToLab, type Lab } from "./ciede2000.ts";
 import { coverageMask, type CoverageOptions } from "./similarity.ts";
 
 export interface DifferenceImageOptions extends CoverageOptions {
@@ -22,8 +22,17 @@ const FIELD_GRAY = 40;
 const OBJECT_GRAY_BASE = 90;
 const OBJECT_GRAY_SCALE = 0.45;
 
-function labAt(image: RgbaImage, i: number) {
-  return srgbToLab([image.pixels[i * 4]! / 255, image.pixels[i * 4 + 1]! / 255, image.pixels[i * 4 + 2]! / 255]);
+/** CIELAB of a packed 0xRRGGBB color, cached: renders repeat colors (backgrounds, flat areas) a great deal. */
+function labCache(): (rgb: number) => Lab {
+  const cache = new Map<number, Lab>();
+  return (rgb) => {
+    let lab = cache.get(rgb);
+    if (!lab) {
+      lab = srgbToLab([((rgb >> 16) & 255) / 255, ((rgb >> 8) & 255) / 255, (rgb & 255) / 255]);
+      cache.set(rgb, lab);
+    }
+    return lab;
+  };
 }
 
 export function differenceImage(
@@ -35,23 +44,32 @@ export function differenceImage(
   if (student.width !== width || student.height !== height)
     throw new RangeError(`images differ in size: ${student.width}x${student.height} and ${width}x${height}`);
   const object = coverageMask(reference, coverage);
+  const lab = labCache();
+  const s = student.pixels;
+  const r = reference.pixels;
   const pixels = new Uint8ClampedArray(width * height * 4);
   for (let i = 0; i < width * height; i++) {
-    const [r, g, b] = [0, 1, 2].map((c) => reference.pixels[i * 4 + c]!) as [number, number, number];
-    const luma = 0.2126 * r + 0.7152 * g + 0.0722 * b;
-    const gray = object[i] ? OBJECT_GRAY_BASE + OBJECT_GRAY_SCALE * luma : FIELD_GRAY;
-    const same = [0, 1, 2].every((c) => student.pixels[i * 4 + c] === reference.pixels[i * 4 + c]);
-    const dE = same ? 0 : ciede2000(labAt(student, i), labAt(reference, i));
-    let out: [number, number, number] = [gray, gray, gray];
+    const o = i * 4;
+    const gray = object[i]
+      ? OBJECT_GRAY_BASE + OBJECT_GRAY_SCALE * (0.2126 * r[o]! + 0.7152 * r[o + 1]! + 0.0722 * r[o + 2]!)
+      : FIELD_GRAY;
+    const sRgb = (s[o]! << 16) | (s[o + 1]! << 8) | s[o + 2]!;
+    const rRgb = (r[o]! << 16) | (r[o + 1]! << 8) | r[o + 2]!;
+    const dE = sRgb === rRgb ? 0 : ciede2000(lab(sRgb), lab(rRgb));
+    let [red, green, blue] = [gray, gray, gray];
     if (dE >= minDeltaE) {
       // Yellow for a just-visible difference through orange to red at maxDeltaE; never fainter than 30% so a
       // small difference is still found at a glance.
       const t = Math.min(dE, maxDeltaE) / maxDeltaE;
       const alpha = Math.min(1, 0.3 + 1.4 * t);
-      const ramp = [255, 230 * (1 - t), 0];
-      out = out.map((v, c) => v * (1 - alpha) + ramp[c]! * alpha) as [number, number, number];
+      red = gray * (1 - alpha) + 255 * alpha;
+      green = gray * (1 - alpha) + 230 * (1 - t) * alpha;
+      blue = gray * (1 - alpha);
     }
-    pixels.set([Math.round(out[0]), Math.round(out[1]), Math.round(out[2]), 255], i * 4);
+    pixels[o] = Math.round(red);
+    pixels[o + 1] = Math.round(green);
+    pixels[o + 2] = Math.round(blue);
+    pixels[o + 3] = 255;
   }
   return { width, height, pixels };
 }

@@ -30,8 +30,15 @@ export function ensureHarnessBuilt(log: (line: string) => void = (l) => process.
     cwd: repoRoot,
     stdio: ["ignore", "inherit", "inherit"],
   });
-  if (result.status !== 0) throw new Error(`building the headless harness failed (exit ${result.status})`);
-  return true;
+  if (result.status === 0) return true;
+  // Several processes (grading workers started together) may find the sources changed at once; Vite lets one
+  // build and refuses the others, which then wait for that build's stamp.
+  const until = Date.now() + 180_000;
+  while (Date.now() < until) {
+    if (existsSync(stamp) && readFileSync(stamp, "utf8") === current) return false;
+    Atomics.wait(new Int32Array(new SharedArrayBuffer(4)), 0, 0, 500);
+  }
+  throw new Error(`building the headless harness failed (exit ${result.status})`);
 }
 
 /** Bodies the page may fetch under HARNESS_ORIGIN/data/, by key. */
