@@ -120,3 +120,18 @@ export function loadConfig(env: NodeJS.ProcessEnv = process.env): Config {
     graderWorkers: config.GRADER_WORKERS ?? (config.NODE_ENV === "test" ? 0 : 1),
   };
 }
+
+/** For a process's entry point: ends it with one line on stderr. */
+export function exitWithMessage(message: string): never {
+  process.stderr.write(`${message}\n`);
+  process.exit(1);
+}
+
+/** For a process's entry point: the configuration, or the end of the process with the line that says what to fix. */
+export function loadConfigOrExit(env: NodeJS.ProcessEnv = process.env): Config {
+  try {
+    return loadConfig(env);
+  } catch (err) {
+    exitWithMessage(err instanceof ConfigError ? err.message : String(err));
+  }
+}

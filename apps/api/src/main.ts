@@ -1,20 +1,10 @@
 // `npm start` ends here: read the configuration, start the server, print where it listens, stop cleanly on
 // SIGINT/SIGTERM. Any configuration problem ends the process with one line saying what to fix.
-import { ConfigError, loadConfig } from "./config.ts";
+import { ConfigError, exitWithMessage, loadConfigOrExit } from "./config.ts";
 import { createLogger } from "./logger.ts";
 import { startServer } from "./server.ts";
 
-function fail(message: string): never {
-  process.stderr.write(`${message}\n`);
-  process.exit(1);
-}
-
-let config;
-try {
-  config = loadConfig();
-} catch (err) {
-  fail(err instanceof ConfigError ? err.message : String(err));
-}
+const config = loadConfigOrExit();
 const log = createLogger(config.LOG_LEVEL);
 
 try {
@@ -37,7 +27,7 @@ try {
   process.on("SIGINT", () => stop("SIGINT"));
   process.on("SIGTERM", () => stop("SIGTERM"));
 } catch (err) {
-  if (err instanceof ConfigError) fail(err.message);
+  if (err instanceof ConfigError) exitWithMessage(err.message);
   log.fatal({ err }, "could not start");
-  fail(`VolumeVisual could not start: ${err instanceof Error ? err.message : String(err)}`);
+  exitWithMessage(`VolumeVisual could not start: ${err instanceof Error ? err.message : String(err)}`);
 }

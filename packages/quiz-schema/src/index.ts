@@ -147,7 +147,7 @@ export { quizJsonSchema } from "./quiz/json-schema.ts";
 export type { Migrated } from "./quiz/migrate.ts";
 export { migrateAnswerValue, migrateQuiz, safeMigrateQuiz } from "./quiz/migrate.ts";
 export type { AttemptOrder, StudentQuiz } from "./quiz/project.ts";
-export { attemptOrder, StudentQuizSchema, toStudentQuestion, toStudentQuiz } from "./quiz/project.ts";
+export { attemptOrder, mulberry32, StudentQuizSchema, toStudentQuestion, toStudentQuiz } from "./quiz/project.ts";
 export type {
   GradedAspect,
   MultipleChoiceQuestion,

@@ -3,7 +3,7 @@
 // these beside the API (grading/supervisor.ts). SIGTERM or SIGINT finish the job in hand and give the rest back.
 import { randomBytes } from "node:crypto";
 import { hostname } from "node:os";
-import { ConfigError, loadConfig } from "../config.ts";
+import { exitWithMessage, loadConfigOrExit } from "../config.ts";
 import { closeDb, createDb } from "../db/client.ts";
 import { assertReachable } from "../db/connect.ts";
 import { applyMigrations, pendingMigrationsAt } from "../db/migrations.ts";
@@ -12,20 +12,10 @@ import { createGradingRenderer } from "./render-pool-renderer.ts";
 import { registerWorker } from "./worker-registry.ts";
 import { startGradingWorker } from "./worker.ts";
 
-function fail(message: string): never {
-  process.stderr.write(`${message}\n`);
-  process.exit(1);
-}
-
-let config;
-try {
-  config = loadConfig();
-} catch (err) {
-  fail(err instanceof ConfigError ? err.message : String(err));
-}
+const config = loadConfigOrExit();
 const url = config.DATABASE_URL;
 if (!url)
-  fail(
+  exitWithMessage(
     "Configuration error: the grading worker needs DATABASE_URL (the database the API uses). `npm start` without it runs its own workers on the embedded database (GRADER_WORKERS).",
   );
 
@@ -37,7 +27,7 @@ try {
   // Another process may be applying them right now; Prisma's advisory lock makes that safe.
   if ((await pendingMigrationsAt(url)).length > 0) await applyMigrations(url);
 } catch (err) {
-  fail(err instanceof Error ? err.message : String(err));
+  exitWithMessage(err instanceof Error ? err.message : String(err));
 }
 
 const db = createDb(url, 4);

@@ -8,6 +8,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { ROLE, type LmsCourse, type LmsUser } from "../../../../e2e/test-lms/index.ts";
 import { closeDb, createDb } from "../db/client.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
+import { waitFor } from "../testing/wait.ts";
 import { deliverDueGrades, type DeliveryOptions } from "./grade-delivery.ts";
 import { postScore } from "./services/ags.ts";
 import { wakeGradeDelivery } from "./start.ts";
@@ -109,19 +110,7 @@ async function takeQuiz(p: Person): Promise<string> {
   return id;
 }
 
-async function until<T>(
-  what: string,
-  fn: () => T | null | undefined | false | Promise<T | null | undefined | false>,
-  ms = 20_000,
-): Promise<T> {
-  const end = Date.now() + ms;
-  for (;;) {
-    const v = await fn();
-    if (v) return v;
-    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 50));
-  }
-}
+const until = <T>(what: string, check: () => T | Promise<T>, ms = 20_000) => waitFor(what, check, ms, 50);
 
 const scoresOf = (u: LmsUser) => reg.lms.model.scores.filter((s) => s.userId === u.id);
 const undelivered = (attemptId: string) =>

@@ -8,6 +8,9 @@ import { startGradingWorker, type GradingWorker } from "../grading/worker.ts";
 import { quizVersion } from "../quiz/quiz-store.ts";
 import type { TestCourse } from "./course.ts";
 import type { TestServer } from "./test-server.ts";
+import { waitFor } from "./wait.ts";
+
+export { waitFor };
 
 export interface TestWorker extends GradingWorker {
   renderer: PoolRenderer;
@@ -49,17 +52,6 @@ export function startTestWorker(
       await renderer.close();
     },
   });
-}
-
-/** Waits until `check` returns a truthy value, asking every 200 ms. */
-export async function waitFor<T>(what: string, check: () => Promise<T>, timeoutMs = 90_000): Promise<NonNullable<T>> {
-  const until = Date.now() + timeoutMs;
-  for (;;) {
-    const value = await check();
-    if (value) return value;
-    if (Date.now() > until) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 200));
-  }
 }
 
 export type Answerer = (task: ParameterTask) => RenderParams | null;

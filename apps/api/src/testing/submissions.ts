@@ -3,6 +3,7 @@
 // settings of the task's enabled controls. Every answer changes only what the task lets a student change, except
 // where a breaker must reach a criterion no enabled control affects (say so in its name).
 import {
+  mulberry32,
   RenderParamsSchema,
   type ParameterTask,
   type RenderParams,
@@ -15,7 +16,7 @@ import {
   normalizeQuat,
   quatFromAxisAngle,
 } from "@volumevisual/renderer/core";
-import { ciede2000, hexToLab, srgbToLab } from "../grading/ciede2000.ts";
+import { ciede2000, hexToLab } from "../grading/ciede2000.ts";
 import { parameterValue } from "../grading/criteria.ts";
 
 export interface Submission {
@@ -265,17 +266,8 @@ export function perturbations(task: ParameterTask): Submission[] {
   return out;
 }
 
-/** A seeded generator (mulberry32), so the random answers are the same on every run. */
-export function seeded(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** A seeded generator, so the random answers are the same on every run. */
+export const seeded = mulberry32;
 
 /** Random settings of the task's enabled controls, starting from its initial state. */
 export function randomAnswer(task: ParameterTask, random: () => number, name = "random"): Submission {
@@ -319,7 +311,3 @@ export function randomAnswer(task: ParameterTask, random: () => number, name = "
   if (c.samplingRate) q.samplingRate = logBetween(0.25, 4);
   return { name, params: RenderParamsSchema.parse(q) };
 }
-
-/** The color `params` give at `value`, as CIELAB: for messages about colors. */
-export const labAt = (params: RenderParams, value: number) =>
-  srgbToLab(evaluateTransfer(params.transferFunction, value).slice(0, 3) as [number, number, number]);

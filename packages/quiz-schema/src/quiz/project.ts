@@ -92,7 +92,7 @@ function shuffle<T>(items: T[], random: () => number): void {
 }
 
 /** A small, well-distributed 32-bit PRNG (Tommy Ettinger's mulberry32), so that orders are reproducible. */
-function mulberry32(seed: number): () => number {
+export function mulberry32(seed: number): () => number {
   let a = seed >>> 0;
   return () => {
     a = (a + 0x6d2b79f5) >>> 0;
