@@ -116,7 +116,7 @@ interface Phase {
   workers: number;
   seconds: number;
   answers: number;
-  perAnswer: { p50: number; p95: number; render50: number };
+  perAnswer: { p50: number; p95: number; render50: number; store50: number };
   failed: number;
 }
 
@@ -127,13 +127,29 @@ async function gradeWith(workers: number): Promise<Phase> {
   );
   const { rows: count } = await client.query<{ n: number }>(`SELECT count(*)::int AS n FROM "GradingJob"`);
   const started = Date.now();
-  const children = Array.from({ length: workers }, () =>
-    spawn(process.execPath, ["--import", "tsx", WORKER], {
+  // Each job's log line has its times, the final write of its result included (`ms.all`).
+  const perAnswer: number[] = [];
+  const stores: number[] = [];
+  const children = Array.from({ length: workers }, () => {
+    const child = spawn(process.execPath, ["--import", "tsx", WORKER], {
       cwd: repoRoot,
-      env: { ...process.env, DATABASE_URL: url, LOG_LEVEL: "warn", GRADER_RENDER_SIZE: String(SIZE) },
-      stdio: ["ignore", "ignore", "inherit"],
-    }),
-  );
+      env: { ...process.env, DATABASE_URL: url, LOG_LEVEL: "info", GRADER_RENDER_SIZE: String(SIZE) },
+      stdio: ["ignore", "pipe", "inherit"],
+    });
+    let buffer = "";
+    child.stdout.on("data", (d: Buffer) => {
+      buffer += d.toString();
+      for (let nl = buffer.indexOf("\n"); nl >= 0; nl = buffer.indexOf("\n")) {
+        const line = buffer.slice(0, nl);
+        buffer = buffer.slice(nl + 1);
+        if (!line.includes('"grading job"')) continue;
+        const ms = (JSON.parse(line) as { ms?: { all?: number; store?: number } }).ms;
+        if (typeof ms?.all === "number") perAnswer.push(ms.all);
+        if (typeof ms?.store === "number") stores.push(ms.store);
+      }
+    });
+    return child;
+  });
   for (;;) {
     await new Promise((r) => setTimeout(r, 500));
     const { rows } = await client.query<{ n: number }>(
@@ -143,17 +159,24 @@ async function gradeWith(workers: number): Promise<Phase> {
   }
   const seconds = (Date.now() - started) / 1000;
   await Promise.all(children.map((c) => new Promise((done) => (c.once("exit", done), c.kill("SIGTERM")))));
-  const { rows } = await client.query<{ total: number; render: number; status: string }>(
-    `SELECT (timings->>'total')::float AS total, (timings->>'render')::float AS render, status::text AS status
-     FROM "GradingJob"`,
+  const { rows } = await client.query<{ render: number; status: string }>(
+    `SELECT (timings->>'render')::float AS render, status::text AS status FROM "GradingJob"`,
   );
-  const totals = rows.map((r) => r.total).sort((a, b) => a - b);
+  const totals = perAnswer.sort((a, b) => a - b);
   const renders = rows.map((r) => r.render).sort((a, b) => a - b);
   return {
     workers,
     seconds,
     answers: count[0]!.n,
-    perAnswer: { p50: percentile(totals, 50), p95: percentile(totals, 95), render50: percentile(renders, 50) },
+    perAnswer: {
+      p50: percentile(totals, 50),
+      p95: percentile(totals, 95),
+      render50: percentile(renders, 50),
+      store50: percentile(
+        stores.sort((a, b) => a - b),
+        50,
+      ),
+    },
     failed: rows.filter((r) => r.status === "failed").length,
   };
 }
@@ -179,11 +202,11 @@ try {
   const peerPerAnswer = (peer.seconds * 1000) / peer.answers;
   log(`render size ${SIZE}x${SIZE}; times include starting each worker's Chromium and loading every data set`);
   const rows = [
-    "| Workers | Answers | Class graded in | Answers/s | Per answer p50 | p95 | Render p50 | Failed |",
-    "|---|---|---|---|---|---|---|---|",
+    "| Workers | Answers | Class graded in | Answers/s | Per answer p50 | p95 | Render p50 | Writing the result p50 | Failed |",
+    "|---|---|---|---|---|---|---|---|---|",
     ...[one, two].map(
       (p) =>
-        `| ${p.workers} | ${p.answers} | ${p.seconds.toFixed(1)} s | ${(p.answers / p.seconds).toFixed(2)} | ${p.perAnswer.p50.toFixed(0)} ms | ${p.perAnswer.p95.toFixed(0)} ms | ${p.perAnswer.render50.toFixed(0)} ms | ${p.failed} |`,
+        `| ${p.workers} | ${p.answers} | ${p.seconds.toFixed(1)} s | ${(p.answers / p.seconds).toFixed(2)} | ${p.perAnswer.p50.toFixed(0)} ms | ${p.perAnswer.p95.toFixed(0)} ms | ${p.perAnswer.render50.toFixed(0)} ms | ${p.perAnswer.store50.toFixed(0)} ms | ${p.failed} |`,
     ),
   ];
   for (const r of rows) log(r);

@@ -117,10 +117,12 @@ export function startGradingWorker(o: GradingWorkerOptions): GradingWorker {
         score: Math.round(graded.timings.score),
         encode: Math.round(graded.timings.encode),
       });
-      const storeStarted = performance.now();
+      // The job keeps its times up to the result; the write of the result itself is only in the log line.
       timings.total = ms(started);
+      const storeStarted = performance.now();
       const ok = await finishGraded(o.db, held, o.workerId, graded, timings);
       timings.store = ms(storeStarted);
+      timings.all = ms(started);
       outcome = ok ? graded.status : "lost";
       if (ok) tally.done++;
       else tally.lost++;
@@ -130,6 +132,7 @@ export function startGradingWorker(o: GradingWorkerOptions): GradingWorker {
       if (failure.reason === "internal") o.log.error({ err, job: job.id }, "grading failed unexpectedly");
       timings.total = ms(started);
       const end = await finishFailed(o.db, held, o.workerId, failure, o.retry, timings);
+      timings.all = ms(started);
       outcome = !end.held ? "lost" : end.retried ? "retry" : "failed";
       if (!end.held) tally.lost++;
       else if (end.retried) tally.retried++;
