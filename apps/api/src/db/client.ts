@@ -2,29 +2,71 @@
 // Postgres through the node-postgres driver adapter. Beside it, a plain node-postgres pool on the same database
 // for the few statements on the hottest paths (session lookup, answer saves): each Prisma query costs a few
 // hundred microseconds of query-compiler work, which at hundreds of saves per second is most of the CPU.
+// Both pools are made here (db/pools.ts), so that a dropped connection is a failed query and never the end of the
+// process, and every connection carries the same time limits.
 import { PrismaPg } from "@prisma/adapter-pg";
-import pg from "pg";
+import type pg from "pg";
+import type { Config } from "../config.ts";
+import type { Logger } from "../logger.ts";
 import { PrismaClient } from "../generated/prisma/client.ts";
+import { createPool, type PoolOptions } from "./pools.ts";
 
 export type Db = PrismaClient;
 
-const pools = new WeakMap<Db, pg.Pool>();
+export interface DbOptions extends PoolOptions {
+  /** Connections for Prisma; the plain pool gets half of them (at least 2). Default 10. */
+  poolSize?: number;
+  /** The longest an answer save waits for its attempt's row lock (quiz/save-answer.ts). Default 2000 ms. */
+  saveLockTimeoutMs?: number;
+}
 
-export function createDb(url: string, poolSize = 10): Db {
-  const db = new PrismaClient({ adapter: new PrismaPg({ connectionString: url, max: poolSize }) });
-  pools.set(db, new pg.Pool({ connectionString: url, max: Math.max(2, Math.ceil(poolSize / 2)) }));
+interface Pools {
+  prisma: pg.Pool;
+  plain: pg.Pool;
+  saveLockTimeoutMs: number;
+}
+
+const pools = new WeakMap<Db, Pools>();
+
+export function createDb(url: string, options: DbOptions = {}): Db {
+  const poolSize = options.poolSize ?? 10;
+  const prisma = createPool(url, poolSize, options);
+  const plain = createPool(url, Math.max(2, Math.ceil(poolSize / 2)), options);
+  const db = new PrismaClient({ adapter: new PrismaPg(prisma) });
+  pools.set(db, { prisma, plain, saveLockTimeoutMs: options.saveLockTimeoutMs ?? 2000 });
   return db;
+}
+
+/** The database settings of the configuration; a lost connection is logged as a warning on `log`. */
+export function dbOptionsOf(config: Config, log: Logger, poolSize = config.DB_POOL_SIZE): DbOptions {
+  return {
+    poolSize,
+    statementTimeoutMs: config.DB_STATEMENT_TIMEOUT_MS,
+    connectTimeoutMs: config.DB_CONNECT_TIMEOUT_MS,
+    saveLockTimeoutMs: config.DB_SAVE_LOCK_TIMEOUT_MS,
+    onConnectionError: (err) => log.warn({ err: err.message }, "a database connection failed; the pool replaces it"),
+  };
+}
+
+function poolsOf(db: Db): Pools {
+  const p = pools.get(db);
+  if (!p) throw new Error("this Db was not made by createDb");
+  return p;
 }
 
 /** The plain pool that belongs to `db` (parameterized SQL only: `sql(db).query(text, values)`). */
 export function sql(db: Db): pg.Pool {
-  const pool = pools.get(db);
-  if (!pool) throw new Error("this Db was not made by createDb");
-  return pool;
+  return poolsOf(db).plain;
 }
 
-/** Disconnects Prisma and ends the plain pool. */
+/** How long an answer save may wait for a lock before it gives up (and the client is told to retry). */
+export function saveLockTimeoutMs(db: Db): number {
+  return poolsOf(db).saveLockTimeoutMs;
+}
+
+/** Disconnects Prisma and ends both pools. */
 export async function closeDb(db: Db): Promise<void> {
   await db.$disconnect();
-  await pools.get(db)?.end();
+  const p = pools.get(db);
+  await Promise.all([p?.prisma.end(), p?.plain.end()]);
 }

@@ -5,6 +5,7 @@ import { ConfigError } from "../config.ts";
 
 export async function assertReachable(url: string, timeoutMs: number): Promise<void> {
   const client = new pg.Client({ connectionString: url, connectionTimeoutMillis: timeoutMs });
+  client.on("error", () => undefined); // a dropped connection fails the query below; it must not end the process
   try {
     await client.connect();
     await client.query("SELECT 1");

@@ -12,9 +12,9 @@ describe("embedded Postgres (no DATABASE_URL)", () => {
     const first = await startTestServer({ DATA_DIR: dataDir });
     try {
       expect((await first.fetch("/readyz")).status).toBe(200);
-      await first.ctx
-        .db()
-        .course.create({ data: { issuer: "urn:test", deploymentId: "d", contextId: "kept", title: "Survives" } });
+      await first.ctx.db().course.create({
+        data: { issuer: "urn:test", clientId: "", deploymentId: "d", contextId: "kept", title: "Survives" },
+      });
     } finally {
       await first.close();
     }

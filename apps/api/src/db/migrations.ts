@@ -50,6 +50,7 @@ export function applyMigrations(url: string): Promise<void> {
  */
 export async function pendingMigrationsAt(url: string): Promise<string[]> {
   const client = new pg.Client({ connectionString: url });
+  client.on("error", () => undefined); // a dropped connection fails the query below; it must not end the process
   await client.connect();
   try {
     const { rows } = await client.query<{ migration_name: string }>(

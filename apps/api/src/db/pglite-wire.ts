@@ -4,8 +4,9 @@
 // connection's messages together only inside a transaction, so the extended-protocol messages of two connections
 // (Parse, Bind, Execute ... Sync, which node-postgres and Prisma send for every parameterized query) interleave and
 // one connection's Bind meets the other's statement ("bind message supplies 3 parameters, but prepared statement
-// requires 1"; electric-sql/pglite issue 1046). This queue also keeps a connection's batch together until its Sync,
+// requires 1", a known bug of @electric-sql/pglite-socket up to 0.3.4). This queue also keeps a connection's batch together until its Sync,
 // and carries on after a failed message instead of stopping.
+import { chmodSync } from "node:fs";
 import { createServer, type AddressInfo, type Server } from "node:net";
 import type { PGlite } from "@electric-sql/pglite";
 import { PGLiteSocketHandler, type PGLiteSocketHandlerOptions } from "@electric-sql/pglite-socket";
@@ -93,12 +94,17 @@ export class BatchQueue {
 }
 
 export interface WireServer {
-  /** host:port */
+  /** host:port, or the Unix socket's path */
   address: string;
   stop(): Promise<void>;
 }
 
-export async function serveOverWire(db: PGlite, maxConnections = 32): Promise<WireServer> {
+/**
+ * Serves `db` to up to `maxConnections` clients, on `socketPath` (a Unix socket, made 0600) when given, else on a
+ * loopback port. The wire protocol's authentication is not implemented here: every client is let in, so the socket
+ * must sit where only this OS user can reach it (db/embedded.ts).
+ */
+export async function serveOverWire(db: PGlite, maxConnections = 32, socketPath?: string): Promise<WireServer> {
   const queue = new BatchQueue(db);
   const handlers = new Set<PGLiteSocketHandler>();
   // The handler's option names the library's own queue class; ours offers the same calls.
@@ -123,11 +129,13 @@ export async function serveOverWire(db: PGlite, maxConnections = 32): Promise<Wi
   });
   await new Promise<void>((resolve, reject) => {
     server.once("error", reject);
-    server.listen(0, "127.0.0.1", () => resolve());
+    if (socketPath) server.listen(socketPath, () => resolve());
+    else server.listen(0, "127.0.0.1", () => resolve());
   });
-  const { port } = server.address() as AddressInfo;
+  if (socketPath) chmodSync(socketPath, 0o600);
+  const address = socketPath ?? `127.0.0.1:${(server.address() as AddressInfo).port}`;
   return {
-    address: `127.0.0.1:${port}`,
+    address,
     async stop() {
       await Promise.all([...handlers].map((h) => h.detach(true)));
       handlers.clear();

@@ -1,6 +1,8 @@
 // API errors: one JSON shape, `{ "error": { "code", "message" } }`, with the right status and never a stack trace.
 import type { ErrorRequestHandler, RequestHandler } from "express";
+import { hasUnstorableCharacter, UNSTORABLE_MESSAGE } from "@volumevisual/quiz-schema";
 import type { z } from "zod";
+import { databaseUnavailable, type Unavailable } from "../db/unavailable.ts";
 import type { Logger } from "../logger.ts";
 
 export class HttpError extends Error {
@@ -34,12 +36,42 @@ export function describeZodError(error: z.ZodError, root = "body"): string {
     .join("; ");
 }
 
-/** Parses untrusted input with a schema, turning failure into a 400 that says which field is wrong. */
+/**
+ * Parses untrusted input with a schema, turning failure into a 400 that says which field is wrong. Free-text fields
+ * refuse NULs and unpaired surrogates in their schemas (quiz-schema text.ts); any string the schemas let through
+ * with one is refused here too, as a 400 rather than the server error Postgres would make of it.
+ */
 export function parseOr400<T extends z.ZodType>(schema: T, value: unknown, root = "body"): z.output<T> {
   const result = schema.safeParse(value);
   if (!result.success) throw badRequest(describeZodError(result.error, root));
+  const bad = unstorableAt(result.data, root);
+  if (bad) throw badRequest(`${bad}: ${UNSTORABLE_MESSAGE}`, "unstorable_character");
   return result.data;
 }
+
+function unstorableAt(value: unknown, path: string): string | null {
+  if (typeof value === "string") return hasUnstorableCharacter(value) ? path : null;
+  if (Array.isArray(value)) {
+    for (let i = 0; i < value.length; i++) {
+      const found = unstorableAt(value[i], `${path}[${i}]`);
+      if (found) return found;
+    }
+  } else if (value !== null && typeof value === "object") {
+    for (const [k, v] of Object.entries(value)) {
+      const found = hasUnstorableCharacter(k) ? `${path}.${k}` : unstorableAt(v, `${path}.${k}`);
+      if (found) return found;
+    }
+  }
+  return null;
+}
+
+/** A dropped connection, a time limit or a broken deadlock is over in moments: the client is asked to retry. */
+export const DATABASE_RETRY_AFTER_SECONDS = 2;
+const UNAVAILABLE_TEXT: Record<Unavailable, string> = {
+  timeout: "The database is busy and did not answer in time; try again in a few seconds.",
+  connection: "The connection to the database was lost; try again in a few seconds.",
+  conflict: "This collided with another change at the same moment; try again.",
+};
 
 export const apiNotFound: RequestHandler = (req, _res, next) => {
   next(notFound(`No API route ${req.method} ${req.path}.`));
@@ -73,6 +105,13 @@ export function errorHandler(log: Logger): ErrorRequestHandler {
             ? "The request body is too large."
             : "Bad request.";
       res.status(status).json({ error: { code, message } });
+      return;
+    }
+    const unavailable = databaseUnavailable(err);
+    if (unavailable) {
+      log.warn({ err, path: req.path, unavailable }, "the database could not answer");
+      res.setHeader("Retry-After", String(DATABASE_RETRY_AFTER_SECONDS));
+      res.status(503).json({ error: { code: "database_unavailable", message: UNAVAILABLE_TEXT[unavailable] } });
       return;
     }
     log.error({ err, path: req.path }, "unhandled error");

@@ -14,7 +14,7 @@ import type { Db } from "../db/client.ts";
 import { conflict } from "../http/errors.ts";
 import { attemptColumns, attemptFor, type AttemptRow, type PlacementRow } from "./access.ts";
 import { answerRecord } from "./answers-read.ts";
-import { releasedResults } from "./results.ts";
+import { keyRevealedTo, releasedResults } from "./results.ts";
 import { currentQuizVersionId, quizVersion } from "./quiz-store.ts";
 import { computeDeadline, effectiveSettings, parseOverrides } from "./settings.ts";
 import { submitOverdue } from "./submit.ts";
@@ -128,6 +128,9 @@ export async function attemptView(db: Db, attempt: AttemptRow, forStaff: boolean
     serverTime: new Date().toISOString(),
     quiz: toStudentQuiz(version.quiz, attemptOrder(version.quiz, attempt.seed)),
     answers: answers.map(answerRecord),
-    results: attempt.releasedAt ? await releasedResults(db, attempt, version.quiz) : null,
+    // Staff hold the key anyway; a student gets it only when no attempt of theirs can still use it.
+    results: attempt.releasedAt
+      ? await releasedResults(db, attempt, version.quiz, forStaff || (await keyRevealedTo(db, attempt)))
+      : null,
   };
 }

@@ -51,14 +51,32 @@ export function submitReasonFor(staff: boolean, deadlineAt: Date | null, now: Da
   return deadlineAt && now.getTime() >= deadlineAt.getTime() - DEADLINE_SUBMIT_TOLERANCE_MS ? "deadline" : "student";
 }
 
-/** Returns true if this call submitted the attempt, false if it already was submitted. */
-export async function submitAttempt(db: Db, attemptId: string, reason: SubmitReason): Promise<boolean> {
+interface AttemptToSubmit {
+  status: string;
+  quizVersionId: string;
+  resourceLinkId: string;
+  userId: string;
+  maxScore: number;
+}
+
+/**
+ * Returns true if this call submitted the attempt, false if it already was submitted. With `skipLocked`, an attempt
+ * another transaction holds is left alone (false) instead of waited for.
+ */
+export async function submitAttempt(
+  db: Db,
+  attemptId: string,
+  reason: SubmitReason,
+  options: { skipLocked?: boolean } = {},
+): Promise<boolean> {
   return db.$transaction(async (tx) => {
-    const rows = await tx.$queryRaw<
-      { status: string; quizVersionId: string; resourceLinkId: string; userId: string; maxScore: number }[]
-    >`SELECT status::text AS status, "quizVersionId", "resourceLinkId", "userId", "maxScore"
-      FROM "Attempt" WHERE id = ${attemptId}::uuid FOR UPDATE`;
+    const rows = options.skipLocked
+      ? await tx.$queryRaw<AttemptToSubmit[]>`SELECT status::text AS status, "quizVersionId", "resourceLinkId",
+          "userId", "maxScore" FROM "Attempt" WHERE id = ${attemptId}::uuid FOR UPDATE SKIP LOCKED`
+      : await tx.$queryRaw<AttemptToSubmit[]>`SELECT status::text AS status, "quizVersionId", "resourceLinkId",
+          "userId", "maxScore" FROM "Attempt" WHERE id = ${attemptId}::uuid FOR UPDATE`;
     const a = rows[0];
+    if (!a && options.skipLocked) return false;
     if (!a) throw notFound("No such attempt.");
     if (a.status === "submitted") return false;
     const { quiz } = await quizVersion(db, a.quizVersionId);
@@ -124,7 +142,13 @@ export async function submitAttempt(db: Db, attemptId: string, reason: SubmitRea
   });
 }
 
-/** Submits, as the deadline rule says, every running attempt matching `where` whose deadline (+ grace) passed. */
+/**
+ * Submits, as the deadline rule says, every running attempt matching `where` whose deadline (+ grace) passed. Reads
+ * call it on their way (a staff list, a student's own attempts), so it never waits for an attempt another
+ * transaction holds (a submit under way, a grader's transaction): that one is left to whoever holds it, or to the
+ * next read or sweep (quiz/sweeper.ts, every 15 s). Waiting would hold the read's transaction past Prisma's limit
+ * and fail the read (quiz/scoring-while-listing.int.test.ts).
+ */
 export async function submitOverdue(
   db: Db,
   where: { attemptId?: string; placementId?: string; userId?: string },
@@ -138,6 +162,6 @@ export async function submitOverdue(
       AND (${where.userId ?? null}::uuid IS NULL OR "userId" = ${where.userId ?? null}::uuid)
     ORDER BY "deadlineAt" LIMIT ${limit}`;
   let count = 0;
-  for (const { id } of rows) if (await submitAttempt(db, id, "deadline")) count++;
+  for (const { id } of rows) if (await submitAttempt(db, id, "deadline", { skipLocked: true })) count++;
   return count;
 }
