@@ -9,7 +9,8 @@ import { MaterialCache } from "../src/gl/materials.ts";
 import { createIsosurfaceExtractor, type IsosurfaceExtractor } from "../src/gl/isosurface-extractor.ts";
 import { assembleShader } from "../src/shaders/assemble.ts";
 import { CHUNKS, SHADERS } from "../src/shaders/index.ts";
-import type { ProgramSource } from "../src/shaders/programs.ts";
+import { patchShaderSources } from "../src/shaders/patch.ts";
+import { SHIPPED_SHADERS, type ProgramSource } from "../src/shaders/programs.ts";
 import type { RenderParams, View } from "@volumevisual/quiz-schema";
 import { createCameraController } from "../src/interaction/camera-controller.ts";
 import { HARNESS_ORIGIN, type ControllerProbe, type HarnessApi, type HeadlessMode } from "./protocol.ts";
@@ -162,6 +163,9 @@ const api: HarnessApi = {
       skipEmptySpace: options.skipEmptySpace ?? true,
       opacityCorrection: options.opacityCorrection ?? true,
       ...(options.volumeFormat ? { volumeFormat: options.volumeFormat } : {}),
+      ...(options.shaderPatches?.length
+        ? { shaderSources: patchShaderSources(SHIPPED_SHADERS, options.shaderPatches) }
+        : {}),
     });
     panels = {
       dvr: viewer.addPanel({ x: 0, y: 0, width: options.width, height: options.height }, "dvr"),

@@ -3,6 +3,7 @@
 // through evaluate() arguments.
 import type { RenderParams, View } from "@volumevisual/quiz-schema";
 import type { Vec3, VoxelType } from "@volumevisual/volume";
+import type { ShaderPatch } from "../src/shaders/patch.ts";
 
 export const HARNESS_ORIGIN = "http://volumevisual-harness.invalid";
 
@@ -16,6 +17,8 @@ export interface HarnessInit {
   skipEmptySpace?: boolean;
   volumeFormat?: "r32f" | "r16f";
   opacityCorrection?: boolean;
+  /** Draw with the shipped shaders changed by these (the image tests' negative controls); default none. */
+  shaderPatches?: ShaderPatch[];
 }
 
 export interface VolumeMeta {

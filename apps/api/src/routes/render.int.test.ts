@@ -1,12 +1,11 @@
-// The server-rendered image endpoint (issue 4, item 4) against a real server, a real session and Debian's
+// The server-rendered image endpoint (routes/render.ts) against a real server, a real session and Debian's
 // Chromium: PNGs for POST and GET, validation, unknown data sets, caching by ETag, anonymous renders of catalogue
-// data sets, and the bounded queue.
+// data sets, and the bounded queue with its cancellation.
 import { defaultRenderParams, type RenderParams } from "@volumevisual/quiz-schema";
 import { createRenderPool } from "@volumevisual/renderer/headless";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { devSignIn, type Client } from "../testing/clients.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
-import { sharedRenderPool } from "./render.ts";
 
 const params: RenderParams = {
   ...defaultRenderParams({ dataset: { id: "synthetic:sphere?size=24" }, valueRange: [0, 255] }),
@@ -28,7 +27,6 @@ describe("/api/render", () => {
     student = await devSignIn(server, "Render Student", "student");
   });
   afterAll(async () => {
-    await sharedRenderPool().close();
     await server.close();
   });
 
@@ -110,6 +108,38 @@ describe("render pool", () => {
       expect(results.map((r) => r.status)).toEqual(["fulfilled", "fulfilled", "rejected"]);
       expect((results[2] as PromiseRejectedResult).reason).toMatchObject({ code: "busy" });
       expect(pool.load).toEqual({ running: 0, waiting: 0 });
+    } finally {
+      await pool.close();
+    }
+  });
+
+  it("takes a waiting render out of the queue when its caller gives up, and stops a running one", async () => {
+    const pool = createRenderPool({ pages: 1, maxQueue: 2 });
+    try {
+      // Slow enough to be caught running: a 128^3 volume built in the page, sampled four times per step.
+      const slow = { datasetId: "synthetic:marschner-lobb?size=128" };
+      const running = new AbortController();
+      const waiting = new AbortController();
+      const first = pool.render({ ...params, samplingRate: 4 }, slow, "dvr", {
+        width: 512,
+        height: 512,
+        signal: running.signal,
+      });
+      await new Promise((r) => setTimeout(r, 200));
+      const second = pool.render(params, slow, "dvr", { width: 32, height: 32, signal: waiting.signal });
+      const third = pool.render(params, { datasetId: "synthetic:sphere?size=16" }, "dvr", { width: 32, height: 32 });
+      expect(pool.load).toEqual({ running: 1, waiting: 2 });
+      waiting.abort();
+      await expect(second).rejects.toMatchObject({ code: "aborted" });
+      expect(pool.load).toEqual({ running: 1, waiting: 1 });
+      const stopped = Date.now();
+      running.abort();
+      await expect(first).rejects.toMatchObject({ code: "aborted" });
+      // The page is replaced, and the render behind it goes on.
+      expect((await third).subarray(1, 4).toString()).toBe("PNG");
+      console.info(
+        `a running render was stopped and the next one done ${Date.now() - stopped} ms after its caller left`,
+      );
     } finally {
       await pool.close();
     }

@@ -29,17 +29,17 @@ writeFileSync(
 );
 
 describe("catalogue volumes for headless rendering", () => {
-  it("reads the entry and its volume from the shipped files", async () => {
-    expect((await loadCatalogueEntry("tiny", root)).id).toBe("tiny");
-    const volume = await loadCatalogueVolume("tiny", undefined, root);
+  it("reads the entry and its volume from the catalogue at the root it is given", async () => {
+    expect((await loadCatalogueEntry(root, "tiny")).id).toBe("tiny");
+    const volume = await loadCatalogueVolume(root, "tiny");
     expect(volume.dims).toEqual([3, 2, 2]);
     expect(Array.from(volume.data)).toEqual([0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 250]);
-    expect(await loadCatalogueVolume("tiny", "value", root)).toBe(volume);
+    expect(await loadCatalogueVolume(root, "tiny", "value")).toBe(volume);
   });
 
   it("says which data set or variable is missing", async () => {
-    await expect(loadCatalogueVolume("nope", undefined, root)).rejects.toMatchObject({ code: "unknown_dataset" });
-    await expect(loadCatalogueVolume("../etc", undefined, root)).rejects.toMatchObject({ code: "unknown_dataset" });
-    await expect(loadCatalogueVolume("tiny", "salt", root)).rejects.toThrow(/has no variable "salt" \(it has value\)/);
+    await expect(loadCatalogueVolume(root, "nope")).rejects.toMatchObject({ code: "unknown_dataset" });
+    await expect(loadCatalogueVolume(root, "../etc")).rejects.toMatchObject({ code: "unknown_dataset" });
+    await expect(loadCatalogueVolume(root, "tiny", "salt")).rejects.toThrow(/has no variable "salt" \(it has value\)/);
   });
 });

@@ -1,20 +1,21 @@
-// The shipped data set catalogue, for headless rendering by id (CLI --dataset, the grader, the image endpoint):
-// datasets/catalogue/<id>.json validated by the manifest schema, the volume read from datasets/volumes/. It reads the
+// A data set catalogue, for headless rendering by id (CLI --datasets/--dataset, the grader, the image endpoint):
+// <root>/catalogue/<id>.json validated by the manifest schema, the volume read from <root>/volumes/. It reads the
 // files the data pipeline ships, and imports none of its code (the renderer depends on volume and quiz-schema only).
-// The last few volumes stay in memory, so rendering many parameter sets of one data set reads it once.
+// The root is always the caller's (the API's DATASETS_ROOT, the CLI's --datasets): the renderer does not know where
+// the repository keeps its catalogue. The last few volumes stay in memory, so rendering many parameter sets of one
+// data set reads it once.
 import { readFile } from "node:fs/promises";
 import { resolve } from "node:path";
-import { fileURLToPath } from "node:url";
 import { DatasetEntrySchema, datasetVariable, type DatasetEntry } from "@volumevisual/quiz-schema";
 import type { Volume } from "@volumevisual/volume";
 import { importVolumeFile } from "@volumevisual/volume/node";
 import { RenderError } from "./headless-renderer.ts";
 
-const DEFAULT_ROOT = fileURLToPath(new URL("../../../../datasets/", import.meta.url));
 const KEEP = 2;
 const cache = new Map<string, Promise<Volume>>();
 
-export async function loadCatalogueEntry(id: string, root = DEFAULT_ROOT): Promise<DatasetEntry> {
+/** The entry of data set `id` in the catalogue at `root` (the folder holding catalogue/ and volumes/). */
+export async function loadCatalogueEntry(root: string, id: string): Promise<DatasetEntry> {
   if (!/^[a-z0-9]+(-[a-z0-9]+)*$/.test(id)) throw new RenderError("unknown_dataset", `no data set "${id}"`);
   let json: unknown;
   try {
@@ -28,8 +29,9 @@ export async function loadCatalogueEntry(id: string, root = DEFAULT_ROOT): Promi
   return parsed.data;
 }
 
-export async function loadCatalogueVolume(id: string, variable?: string, root = DEFAULT_ROOT): Promise<Volume> {
-  const entry = await loadCatalogueEntry(id, root);
+/** The volume of a data set's variable (its default variable without one) in the catalogue at `root`. */
+export async function loadCatalogueVolume(root: string, id: string, variable?: string): Promise<Volume> {
+  const entry = await loadCatalogueEntry(root, id);
   const v = datasetVariable(entry, variable);
   if (!v) {
     throw new RenderError(

@@ -5,11 +5,12 @@ import { chromium, type Browser, type Page } from "playwright-core";
 import type { RenderParams } from "@volumevisual/quiz-schema";
 import type { Volume } from "@volumevisual/volume";
 import type { IsoMesh } from "../core/iso-mesh.ts";
+import type { ShaderPatch } from "../shaders/patch.ts";
 import type { ReferenceImage as PixelImage } from "../reference/dvr.ts";
-import { syntheticFromId } from "../synthetic/volumes.ts";
 import type { HarnessGlobal, HarnessInit, HeadlessMode } from "../../headless/protocol.ts";
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from "./chromium.ts";
 import { HarnessData, openHarness } from "./harness.ts";
+import { syntheticVolumeOffThread } from "./synthetic-volumes.ts";
 
 export type RenderSource =
   | { volume: Volume; mesh?: IsoMesh }
@@ -26,6 +27,8 @@ export interface HeadlessRendererOptions {
   volumeFormat?: "r32f" | "r16f";
   /** Off only to show what the opacity correction is for; default on. */
   opacityCorrection?: boolean;
+  /** Changes to the shipped shaders, for the image tests' negative controls only (a known bug must fail them). */
+  shaderPatches?: ShaderPatch[];
   /** Loads a catalogue data set; built-in "synthetic:" ids need none. */
   resolveDataset?: (id: string, variable?: string) => Promise<Volume>;
   /** Share a browser between renderers (the pool does); otherwise one is started and closed with this renderer. */
@@ -39,6 +42,8 @@ export interface HeadlessRendererOptions {
 export interface RenderCallOptions {
   width?: number;
   height?: number;
+  /** Stops the render (the page is given up and replaced, as after a timeout); it rejects with code `aborted`. */
+  signal?: AbortSignal;
 }
 
 export interface HeadlessRenderer {
@@ -59,7 +64,7 @@ export interface HeadlessRenderer {
 export class RenderError extends Error {
   override name = "RenderError";
   constructor(
-    readonly code: "unknown_dataset" | "page_error" | "timeout" | "shader_error" | "volume",
+    readonly code: "unknown_dataset" | "page_error" | "timeout" | "shader_error" | "volume" | "aborted",
     message: string,
     readonly detail?: unknown,
   ) {
@@ -97,6 +102,7 @@ export async function createHeadlessRenderer(options: HeadlessRendererOptions): 
       skipEmptySpace: options.skipEmptySpace ?? true,
       opacityCorrection: options.opacityCorrection ?? true,
       ...(options.volumeFormat ? { volumeFormat: options.volumeFormat } : {}),
+      ...(options.shaderPatches ? { shaderPatches: options.shaderPatches } : {}),
     };
     await page.evaluate((o) => (globalThis as unknown as HarnessGlobal).volumeVisualHarness.init(o), init);
     loadedVolume = null;
@@ -108,8 +114,8 @@ export async function createHeadlessRenderer(options: HeadlessRendererOptions): 
     if ("volume" in source) return { key: source.volume, volume: source.volume };
     const key = `${source.datasetId}\u0000${source.variable ?? ""}`;
     if (key === loadedVolume) return { key, volume: null as unknown as Volume };
-    const synthetic = syntheticFromId(source.datasetId);
-    if (synthetic) return { key, volume: synthetic };
+    const synthetic = syntheticVolumeOffThread(source.datasetId);
+    if (synthetic) return { key, volume: await synthetic };
     if (!options.resolveDataset) throw new RenderError("unknown_dataset", `no data set "${source.datasetId}"`);
     return { key, volume: await options.resolveDataset(source.datasetId, source.variable) };
   };
@@ -172,24 +178,30 @@ export async function createHeadlessRenderer(options: HeadlessRendererOptions): 
     return run;
   }
 
-  async function withTimeout<T>(work: Promise<T>): Promise<T> {
+  async function withTimeout<T>(work: Promise<T>, signal: AbortSignal | undefined): Promise<T> {
     let timer: NodeJS.Timeout | undefined;
+    let onAbort: (() => void) | undefined;
     const timeout = new Promise<never>((_, reject) => {
       timer = setTimeout(
         () => reject(new RenderError("timeout", `rendering took longer than ${timeoutMs} ms`)),
         timeoutMs,
       );
+      onAbort = () => reject(new RenderError("aborted", "the render was cancelled"));
+      if (signal?.aborted) onAbort();
+      else signal?.addEventListener("abort", onAbort, { once: true });
     });
     try {
       return await Promise.race([work, timeout]);
     } catch (err) {
-      if (err instanceof RenderError && err.code === "timeout" && !givenPage) {
+      // The page may still be drawing what was given up: only a new page stops it.
+      if (err instanceof RenderError && (err.code === "timeout" || err.code === "aborted") && !givenPage) {
         await page.close().catch(() => undefined);
         await openPage();
       }
       throw err;
     } finally {
       clearTimeout(timer);
+      if (onAbort) signal?.removeEventListener("abort", onAbort);
     }
   }
 
@@ -211,6 +223,7 @@ export async function createHeadlessRenderer(options: HeadlessRendererOptions): 
             [params, mode, { rgba: !png, png }, size] as const,
           );
         })(),
+        call.signal,
       );
     } catch (err) {
       if (err instanceof RenderError) throw err;

@@ -13,3 +13,4 @@ export { RenderBusyError, createRenderPool } from "./render-pool.ts";
 export { loadCatalogueEntry, loadCatalogueVolume } from "./catalogue.ts";
 export { CHROMIUM_ARGS, CHROMIUM_PATH } from "./chromium.ts";
 export type { HeadlessMode } from "../../headless/protocol.ts";
+export type { ShaderPatch } from "../shaders/patch.ts";

@@ -1,6 +1,7 @@
 // A bounded pool of headless renderers on one Chromium, for servers (the image endpoint, the grading worker):
 // at most `pages` renders at once, at most `maxQueue` waiting (beyond that render() rejects with `busy` at once, so
 // a flood of requests cannot pile up), the browser started on first use and closed after `idleMs` without work.
+// A call's AbortSignal (its client went away) takes it out of the queue, or stops it mid-render.
 import type { Browser } from "playwright-core";
 import type { Volume } from "@volumevisual/volume";
 import {
@@ -41,7 +42,7 @@ export function createRenderPool(options: RenderPoolOptions = {}): RenderPool {
   let browser: Promise<Browser> | null = null;
   const idle: HeadlessRenderer[] = [];
   let running = 0;
-  const waiting: (() => void)[] = [];
+  const waiting: { resume: () => void }[] = [];
   let idleTimer: NodeJS.Timeout | null = null;
   let closed = false;
 
@@ -80,12 +81,29 @@ export function createRenderPool(options: RenderPoolOptions = {}): RenderPool {
     }
   }
 
-  async function withRenderer<T>(work: (renderer: HeadlessRenderer) => Promise<T>): Promise<T> {
+  async function withRenderer<T>(
+    work: (renderer: HeadlessRenderer) => Promise<T>,
+    signal: AbortSignal | undefined,
+  ): Promise<T> {
     if (closed) throw new RenderError("page_error", "the render pool is closed");
+    if (signal?.aborted) throw new RenderError("aborted", "the render was cancelled before it started");
     if (running >= pages) {
       if (waiting.length >= maxQueue) throw new RenderBusyError("the renderer is busy; try again in a few seconds");
       // A finishing render hands its slot over (running stays counted), so no newcomer can overtake.
-      await new Promise<void>((resolve) => waiting.push(resolve));
+      await new Promise<void>((resolve, reject) => {
+        const onAbort = () => {
+          waiting.splice(waiting.indexOf(waiter), 1);
+          reject(new RenderError("aborted", "the render was cancelled while it waited for its turn"));
+        };
+        const waiter = {
+          resume: () => {
+            signal?.removeEventListener("abort", onAbort);
+            resolve();
+          },
+        };
+        signal?.addEventListener("abort", onAbort, { once: true });
+        waiting.push(waiter);
+      });
     } else {
       running++;
     }
@@ -97,7 +115,7 @@ export function createRenderPool(options: RenderPoolOptions = {}): RenderPool {
     } finally {
       if (renderer) idle.push(renderer);
       const next = waiting.shift();
-      if (next) next();
+      if (next) next.resume();
       else running--;
       scheduleIdleClose();
     }
@@ -108,10 +126,10 @@ export function createRenderPool(options: RenderPoolOptions = {}): RenderPool {
       return { running, waiting: waiting.length };
     },
     render(params, source, mode, call) {
-      return withRenderer((r) => r.render(params, source, mode, call));
+      return withRenderer((r) => r.render(params, source, mode, call), call?.signal);
     },
     renderImages(params, source, mode, call) {
-      return withRenderer((r) => r.renderImages(params, source, mode, call));
+      return withRenderer((r) => r.renderImages(params, source, mode, call), call?.signal);
     },
     async close() {
       closed = true;

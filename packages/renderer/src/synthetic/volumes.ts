@@ -67,10 +67,15 @@ export function syntheticVolume(kind: SyntheticKind, options: SyntheticOptions =
   return createVolume({ dims, data, type, spacing: options.spacing ?? [1, 1, 1] });
 }
 
-/** "synthetic:sphere", "synthetic:marschner-lobb?size=64" -> the volume; null for other ids. */
-export function syntheticFromId(id: string): Volume | null {
+/** "synthetic:marschner-lobb?size=64" -> its kind and size (64 when unnamed, clamped to 2-256); null for other ids. */
+export function parseSyntheticId(id: string): { kind: SyntheticKind; size: number } | null {
   const m = /^synthetic:([a-z-]+)(?:\?size=(\d{1,3}))?$/.exec(id);
   if (!m || !(SYNTHETIC_KINDS as readonly string[]).includes(m[1]!)) return null;
-  const size = m[2] ? Math.min(256, Math.max(2, Number(m[2]))) : 64;
-  return syntheticVolume(m[1] as SyntheticKind, { size });
+  return { kind: m[1] as SyntheticKind, size: m[2] ? Math.min(256, Math.max(2, Number(m[2]))) : 64 };
+}
+
+/** "synthetic:sphere", "synthetic:marschner-lobb?size=64" -> the volume; null for other ids. */
+export function syntheticFromId(id: string): Volume | null {
+  const spec = parseSyntheticId(id);
+  return spec ? syntheticVolume(spec.kind, { size: spec.size }) : null;
 }
