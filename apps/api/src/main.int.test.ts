@@ -3,7 +3,7 @@
 import { spawn } from "node:child_process";
 import { createServer } from "node:net";
 import { fileURLToPath } from "node:url";
-import { describe, expect, it } from "vitest";
+import { describe, expect, inject, it } from "vitest";
 
 const repoRoot = fileURLToPath(new URL("../../../", import.meta.url));
 
@@ -76,9 +76,59 @@ describe("start-up with broken configuration", () => {
     }
   });
 
+  it("refuses the development sign-in on an address other machines reach, unless confirmed", async () => {
+    const result = await start({ PORT: "0", HOST: "0.0.0.0" });
+    expect(result.code).toBe(1);
+    expect(oneLine(result.stderr)).toMatch(
+      /^Configuration error: HOST 0\.0\.0\.0 is reachable from other machines while the development sign-in .*DEV_ON_PUBLIC_HOST=confirm to serve like this anyway\.$/,
+    );
+  });
+
+  it("requires PUBLIC_URL in production", async () => {
+    const result = await start({ PORT: "0", NODE_ENV: "production" });
+    expect(result.code).toBe(1);
+    expect(oneLine(result.stderr)).toMatch(/^Configuration error: PUBLIC_URL is required in production \(/);
+  });
+
   it("rejects a bad DEV_SIGNIN switch", async () => {
     const result = await start({ PORT: "0", DEV_SIGNIN: "yes" });
     expect(result.code).toBe(1);
     expect(oneLine(result.stderr)).toMatch(/^Configuration error: DEV_SIGNIN .*\(got "yes"\)/);
+  });
+});
+
+describe("start-up of a newcomer's `npm start`", () => {
+  it("listens on loopback only and says which development switches are on", async () => {
+    const child = spawn(process.execPath, ["--import", "tsx", "apps/api/src/main.ts"], {
+      cwd: repoRoot,
+      env: {
+        PATH: process.env["PATH"] ?? "",
+        HOME: process.env["HOME"] ?? "/tmp",
+        PORT: "0",
+        DATABASE_URL: inject("databaseUrl"),
+        GRADER_WORKERS: "0",
+        DATASETS_PREBUILD: "off",
+        LOG_LEVEL: "warn",
+      },
+      stdio: ["ignore", "pipe", "pipe"],
+    });
+    let out = "";
+    child.stdout.on("data", (d: Buffer) => (out += d.toString()));
+    const exited = new Promise((r) => child.on("exit", r));
+    try {
+      await expect.poll(() => out, { timeout: 60_000, interval: 200 }).toMatch(/VolumeVisual is ready at/);
+      expect(out).toMatch(
+        /\nWarning: for development only: the development sign-in .*; open LMS registration .*\. Listening on 127\.0\.0\.1; set NODE_ENV=production/,
+      );
+      const warning = out
+        .split("\n")
+        .filter((l) => l.startsWith("{"))
+        .map((l) => JSON.parse(l) as { msg?: string; host?: string })
+        .find((l) => l.msg === "development switches are on");
+      expect(warning?.host).toBe("127.0.0.1");
+    } finally {
+      child.kill("SIGTERM");
+      await exited;
+    }
   });
 });

@@ -4,10 +4,11 @@ import { createServer, type Server } from "node:http";
 import type { AddressInfo } from "node:net";
 import { isAbsolute, resolve } from "node:path";
 import { createApp } from "./app.ts";
-import { ConfigError, type Config } from "./config.ts";
+import { assertServable, ConfigError, keyBytes, type Config } from "./config.ts";
 import { createContext, type AppContext } from "./context.ts";
-import { closeDb, createDb, type Db } from "./db/client.ts";
+import { closeDb, createDb, dbOptionsOf, type Db } from "./db/client.ts";
 import { assertReachable } from "./db/connect.ts";
+import { secureDataDir } from "./db/data-dir.ts";
 import { startEmbeddedPostgres, type EmbeddedDatabase } from "./db/embedded.ts";
 import { applyMigrations, pendingMigrationsAt, repoRoot } from "./db/migrations.ts";
 import { startGraderProcesses } from "./grading/supervisor.ts";
@@ -25,6 +26,7 @@ export interface RunningServer {
 }
 
 export async function startServer(config: Config, log: Logger): Promise<RunningServer> {
+  assertServable(config);
   const ctx = createContext(config, log);
   const server = createServer(createApp(ctx));
   await listen(server, config.PORT, config.HOST);
@@ -34,8 +36,10 @@ export async function startServer(config: Config, log: Logger): Promise<RunningS
   let db: Db | null = null;
   try {
     let databaseUrl = config.DATABASE_URL;
+    const dataDir = isAbsolute(config.DATA_DIR) ? config.DATA_DIR : resolve(repoRoot, config.DATA_DIR);
+    const { fixed } = secureDataDir(dataDir);
+    if (fixed > 0) log.info({ dataDir, fixed }, "took group and other permissions off files in DATA_DIR");
     if (!databaseUrl) {
-      const dataDir = isAbsolute(config.DATA_DIR) ? config.DATA_DIR : resolve(repoRoot, config.DATA_DIR);
       log.info({ dataDir }, "starting the embedded Postgres (PGlite)");
       embedded = await startEmbeddedPostgres(dataDir);
       databaseUrl = embedded.url;
@@ -46,11 +50,14 @@ export async function startServer(config: Config, log: Logger): Promise<RunningS
       log.info({ pending }, "applying database migrations");
       await applyMigrations(databaseUrl);
     }
-    db = createDb(databaseUrl, config.DB_POOL_SIZE);
+    db = createDb(databaseUrl, dbOptionsOf(config, log));
     await syncQuizzes(db, defaultQuizDir, log);
     ctx.attachDb(db);
     const sweeper = startDeadlineSweeper(db, log);
-    const lti = await startLti(db, log, { retryBaseMs: config.LTI_RETRY_MS });
+    const lti = await startLti(db, log, {
+      retryBaseMs: config.LTI_RETRY_MS,
+      keyEncryptionKey: config.LTI_KEY_ENCRYPTION_KEY ? keyBytes(config.LTI_KEY_ENCRYPTION_KEY) : null,
+    });
     ctx.onClose(() => lti.stop());
     if (config.graderWorkers > 0) {
       const graders = startGraderProcesses({ count: config.graderWorkers, databaseUrl, log });

@@ -27,8 +27,17 @@ export function clearSessionCookie(res: Response, https: boolean): void {
 
 /** The session token from the cookie, or from `Authorization: Bearer` (for iframes without third-party cookies). */
 export function sessionToken(req: Request): string | null {
+  return bearerToken(req) ?? cookieSessionToken(req);
+}
+
+/** An `Authorization: Bearer` token; other schemes (Basic, NTLM: browsers send them by themselves) are not ours. */
+export function bearerToken(req: Request): string | null {
   const auth = req.get("authorization");
-  if (auth?.startsWith("Bearer ")) return auth.slice(7).trim() || null;
+  return auth?.startsWith("Bearer ") ? auth.slice(7).trim() || null : null;
+}
+
+/** The session token of the `vv_session` cookie, which the browser attaches to every request, cross-site ones too. */
+export function cookieSessionToken(req: Request): string | null {
   const header = req.get("cookie");
   if (!header) return null;
   for (const part of header.split(";")) {

@@ -6,8 +6,9 @@ import { retryOnUniqueViolation } from "../db/retry.ts";
 import { createSession, type CreatedSession } from "./session.ts";
 
 export const DEV_ISSUER = "urn:volumevisual:dev";
+/** The tool vouches for these identities itself: no LTI registration, so no client id (LtiPlatform needs one). */
+export const DEV_REGISTRATION = { issuer: DEV_ISSUER, clientId: "" } as const;
 export const DEMO_COURSE = {
-  issuer: DEV_ISSUER,
   deploymentId: "dev",
   contextId: "demo",
   title: "Demo course: Volume Visualization",
@@ -35,7 +36,8 @@ export async function ensureDemoPlacements(db: Db, courseId: string): Promise<vo
 
 export async function devSignIn(db: Db, name: string, role: CourseRole): Promise<CreatedSession> {
   const session = await createSession(db, {
-    user: { issuer: DEV_ISSUER, subject: devSubject(name, role), displayName: name.trim() },
+    registration: DEV_REGISTRATION,
+    user: { subject: devSubject(name, role), displayName: name.trim() },
     course: { ...DEMO_COURSE },
     role,
   });

@@ -4,7 +4,7 @@ import { randomUUID } from "node:crypto";
 import type { SessionInfo } from "@volumevisual/quiz-schema";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { devSignIn } from "../testing/clients.ts";
-import { TEST_ISSUER } from "../testing/course.ts";
+import { TEST_REGISTRATION } from "../testing/course.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
 import { createSession, hashToken } from "./session.ts";
 
@@ -16,8 +16,8 @@ afterAll(async () => {
   await server?.close();
 });
 
+const registration = TEST_REGISTRATION;
 const course = () => ({
-  issuer: TEST_ISSUER,
   deploymentId: "d1",
   contextId: `ctx-${randomUUID()}`,
   title: "Launch day",
@@ -29,7 +29,8 @@ describe("createSession", () => {
     const sessions = await Promise.all(
       Array.from({ length: 12 }, (_, i) =>
         createSession(server.ctx.db(), {
-          user: { issuer: TEST_ISSUER, subject: `s-${i % 6}-${c.contextId}`, displayName: `Student ${i % 6}` },
+          registration,
+          user: { subject: `s-${i % 6}-${c.contextId}`, displayName: `Student ${i % 6}` },
           course: c,
           role: "student",
         }),
@@ -44,9 +45,10 @@ describe("createSession", () => {
 
   it("updates the role and name to what the latest launch says", async () => {
     const c = course();
-    const user = { issuer: TEST_ISSUER, subject: `u-${c.contextId}`, displayName: "Old Name" };
-    await createSession(server.ctx.db(), { user, course: c, role: "student" });
+    const user = { subject: `u-${c.contextId}`, displayName: "Old Name" };
+    await createSession(server.ctx.db(), { registration, user, course: c, role: "student" });
     const s = await createSession(server.ctx.db(), {
+      registration,
       user: { ...user, displayName: "New Name" },
       course: c,
       role: "ta",
@@ -57,6 +59,39 @@ describe("createSession", () => {
       where: { userId_courseId: { userId: s.userId, courseId: s.courseId } },
     });
     expect(enrollment.role).toBe("ta");
+  });
+});
+
+describe("a new launch with another role", () => {
+  it("changes the role of the person's other sessions in that course at once, cached ones included", async () => {
+    const c = course();
+    const user = { subject: `demoted-${c.contextId}`, displayName: "Dee Moted" };
+    const db = server.ctx.db();
+    const placement = async (courseId: string) =>
+      (
+        await db.resourceLink.upsert({
+          where: { courseId_resourceLinkId: { courseId, resourceLinkId: "quiz-1" } },
+          create: { courseId, resourceLinkId: "quiz-1", kind: "quiz", quizId: "volumevisual-paper" },
+          update: {},
+        })
+      ).id;
+    const old = await createSession(db, { registration, user, course: c, role: "instructor" });
+    const other = await createSession(db, { registration, user, course: course(), role: "instructor" });
+    const id = await placement(old.courseId);
+    const settings = (token: string, placementId = id) =>
+      server.fetch(`/api/placements/${placementId}/settings`, {
+        method: "PUT",
+        headers: { authorization: `Bearer ${token}`, "content-type": "application/json" },
+        body: JSON.stringify({}),
+      });
+    expect((await settings(old.token)).status).toBe(200); // and now the old session is in the cache
+    await createSession(db, { registration, user, course: c, role: "student" });
+    const res = await settings(old.token);
+    expect(res.status).toBe(403);
+    const me = await server.fetch("/api/session", { headers: { authorization: `Bearer ${old.token}` } });
+    expect(((await me.json()) as SessionInfo).role).toBe("student");
+    // Another course of the same person keeps the role its own launches gave.
+    expect((await settings(other.token, await placement(other.courseId))).status).toBe(200);
   });
 });
 
@@ -93,7 +128,8 @@ describe("the session cookie", () => {
     expect((await client.call("GET", "/api/session")).status).toBe(401);
 
     const s = await createSession(server.ctx.db(), {
-      user: { issuer: TEST_ISSUER, subject: `expired-${randomUUID()}`, displayName: "Late" },
+      registration,
+      user: { subject: `expired-${randomUUID()}`, displayName: "Late" },
       course: course(),
       role: "student",
       ttlMs: -1000,
@@ -105,7 +141,8 @@ describe("the session cookie", () => {
 
   it("can be replaced by Authorization: Bearer (iframes without third-party cookies)", async () => {
     const s = await createSession(server.ctx.db(), {
-      user: { issuer: TEST_ISSUER, subject: `bearer-${randomUUID()}`, displayName: "Bea" },
+      registration,
+      user: { subject: `bearer-${randomUUID()}`, displayName: "Bea" },
       course: course(),
       role: "instructor",
     });

@@ -10,10 +10,16 @@ import { retryOnUniqueViolation } from "../db/retry.ts";
 export const SESSION_TTL_MS = 12 * 60 * 60 * 1000;
 
 export interface SessionIdentity {
-  /** The person, as one platform knows them (`issuer` + `subject` is unique). */
-  user: { issuer: string; subject: string; displayName: string; email?: string | null };
-  /** The course: an LMS context within one deployment. */
-  course: { issuer: string; deploymentId: string; contextId: string; title: string; label?: string };
+  /**
+   * Who vouches for the person and the course: the LTI registration the launch came through (its issuer and client
+   * id), or the tool itself (the development sign-in: its own issuer, client id ""). Two registrations never share
+   * a user or a course, even with the same issuer: each platform's key can sign for its own launches only.
+   */
+  registration: { issuer: string; clientId: string };
+  /** The person, as the registration knows them (`subject` is unique within it). */
+  user: { subject: string; displayName: string; email?: string | null };
+  /** The course: an LMS context within one deployment of the registration. */
+  course: { deploymentId: string; contextId: string; title: string; label?: string };
   /** The role in that course, already mapped from LTI roles (least privilege for unknown ones). */
   role: CourseRole;
   ttlMs?: number;
@@ -47,21 +53,32 @@ export const hashToken = (token: string) => createHash("sha256").update(token).d
  * and creates a session. LTI's launch handler calls this after validating the id_token.
  */
 export async function createSession(db: Db, identity: SessionIdentity): Promise<CreatedSession> {
-  const { user: u, course: c, role } = identity;
+  const { registration: r, user: u, course: c, role } = identity;
   const token = randomBytes(32).toString("base64url");
   const expiresAt = new Date(Date.now() + (identity.ttlMs ?? SESSION_TTL_MS));
-  return retryOnUniqueViolation(() =>
+  const created = await retryOnUniqueViolation(() =>
     db.$transaction(async (tx) => {
       const user = await tx.user.upsert({
-        where: { issuer_subject: { issuer: u.issuer, subject: u.subject } },
-        create: { issuer: u.issuer, subject: u.subject, displayName: u.displayName, email: u.email ?? null },
+        where: { issuer_clientId_subject: { issuer: r.issuer, clientId: r.clientId, subject: u.subject } },
+        create: {
+          issuer: r.issuer,
+          clientId: r.clientId,
+          subject: u.subject,
+          displayName: u.displayName,
+          email: u.email ?? null,
+        },
         update: { displayName: u.displayName, ...(u.email !== undefined && { email: u.email }) },
       });
       const course = await tx.course.upsert({
         where: {
-          issuer_deploymentId_contextId: { issuer: c.issuer, deploymentId: c.deploymentId, contextId: c.contextId },
+          issuer_clientId_deploymentId_contextId: {
+            issuer: r.issuer,
+            clientId: r.clientId,
+            deploymentId: c.deploymentId,
+            contextId: c.contextId,
+          },
         },
-        create: { ...c, label: c.label ?? "" },
+        create: { ...c, issuer: r.issuer, clientId: r.clientId, label: c.label ?? "" },
         update: { title: c.title, ...(c.label !== undefined && { label: c.label }) },
       });
       await tx.enrollment.upsert({
@@ -69,18 +86,26 @@ export async function createSession(db: Db, identity: SessionIdentity): Promise<
         create: { userId: user.id, courseId: course.id, role },
         update: { role },
       });
+      // The LMS's word on the role is its latest launch: the person's other sessions in this course (another
+      // device, an older tab) take the new role at once, so a demoted instructor keeps no instructor session.
+      await tx.session.updateMany({
+        where: { userId: user.id, courseId: course.id, role: { not: role } },
+        data: { role },
+      });
       const session = await tx.session.create({
         data: { tokenHash: hashToken(token), userId: user.id, courseId: course.id, role, expiresAt },
       });
       return { token, sessionId: session.id, userId: user.id, courseId: course.id, role, expiresAt };
     }),
   );
+  forgetCached(db, (a) => a.userId === created.userId && a.courseId === created.courseId && a.role !== created.role);
+  return created;
 }
 
 /**
  * Found sessions are remembered for a few seconds, because every request looks its session up (a student's player
- * saves every couple of seconds). Signing out here forgets at once; a session deleted by another API process
- * stays usable here for at most this long.
+ * saves every couple of seconds). Signing out or a new launch with another role here forgets at once; a session
+ * deleted or changed by another API process stays as it was here for at most this long.
  */
 export const SESSION_CACHE_MS = 5_000;
 const MAX_CACHED = 20_000;
@@ -137,10 +162,14 @@ async function lookUpSession(db: Db, tokenHash: string): Promise<Auth | null> {
   };
 }
 
+function forgetCached(db: Db, which: (auth: Auth) => boolean): void {
+  const c = cacheOf(db);
+  for (const [hash, entry] of c) if (which(entry.auth)) c.delete(hash);
+}
+
 export async function deleteSession(db: Db, sessionId: string): Promise<void> {
   await db.session.deleteMany({ where: { id: sessionId } });
-  const c = cacheOf(db);
-  for (const [hash, entry] of c) if (entry.auth.sessionId === sessionId) c.delete(hash);
+  forgetCached(db, (a) => a.sessionId === sessionId);
 }
 
 /** Removes expired sessions; the deadline sweeper calls it now and then. */

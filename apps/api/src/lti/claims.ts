@@ -1,6 +1,7 @@
 // The claims of an LTI 1.3 launch, one zod schema per claim group, each citing the section it implements. The
 // id_token is verified (signature, iss, aud, exp, nonce) before these run; they check what the message says.
 // Unknown claims pass through untouched: platforms add their own (Canvas, Moodle) and the spec allows it.
+import { DISPLAY_NAME_MAX, hasUnstorableCharacter, truncateText } from "@volumevisual/quiz-schema";
 import { z } from "zod";
 
 export const CLAIM = {
@@ -101,22 +102,27 @@ export const UserClaimsSchema = z.object({
   given_name: z.string().optional(),
   family_name: z.string().optional(),
   middle_name: z.string().optional(),
-  email: z.string().optional(),
+  // RFC 5321 4.5.3.1.3: no address is longer; a longer value is no address to keep.
+  email: z.string().max(254).optional().catch(undefined),
   locale: z.string().optional(),
 });
+
+/** Titles and labels are shown, not parsed: a longer one is cut to this. */
+const TITLE_MAX = 200;
+const title = z.string().transform((s) => truncateText(s, TITLE_MAX));
 
 /** LTI core 1.3, 5.3.5 (resource link claim): `id` is required, stable and unique within the deployment. */
 export const ResourceLinkClaimSchema = z.object({
   id: z.string().min(1).max(255),
-  title: z.string().optional(),
+  title: title.optional(),
   description: z.string().optional(),
 });
 
 /** LTI core 1.3, 5.4.1 (context claim): optional in the spec, required by us (a placement lives in a course). */
 export const ContextClaimSchema = z.object({
   id: z.string().min(1).max(255),
-  label: z.string().optional(),
-  title: z.string().optional(),
+  label: title.optional(),
+  title: title.optional(),
   type: z.array(z.string()).optional(),
 });
 
@@ -217,6 +223,13 @@ function optional<T extends z.ZodType>(schema: T, value: unknown): z.output<T> |
  * the launch. Every refusal is a LaunchError naming the claim.
  */
 export function parseLaunchClaims(payload: Record<string, unknown>, clientId: string): Launch {
+  const unstorable = unstorablePath(payload, []);
+  if (unstorable)
+    throw new LaunchError(
+      "invalid_claims",
+      `The launch's ${unstorable} claim contains a character VolumeVisual cannot store (a NUL or an unpaired surrogate).`,
+      "Ask your LMS administrator to correct it (a name or a title, most likely).",
+    );
   const version = payload[CLAIM.version];
   if (version === undefined)
     throw new LaunchError("wrong_version", "The launch does not say which LTI version it is (version claim missing).");
@@ -301,8 +314,35 @@ export function parseLaunchClaims(payload: Record<string, unknown>, clientId: st
   };
 }
 
-/** A display name from whatever the privacy settings let through (LTI core 1.3 section 5.3.6). */
+/** The first string in a token's payload (a claim or a key) that Postgres cannot store, as a claim path. */
+function unstorablePath(value: unknown, path: string[]): string | null {
+  const name = () =>
+    path.length > 0 ? path.map((p) => p.replace(/^https:\/\/purl\.imsglobal\.org\/spec\//, "")).join(".") : "payload";
+  if (typeof value === "string") return hasUnstorableCharacter(value) ? name() : null;
+  if (Array.isArray(value)) {
+    for (const [i, v] of value.entries()) {
+      const found = unstorablePath(v, [...path, String(i)]);
+      if (found) return found;
+    }
+  } else if (value !== null && typeof value === "object") {
+    for (const [k, v] of Object.entries(value)) {
+      const found = hasUnstorableCharacter(k) ? name() : unstorablePath(v, [...path, k]);
+      if (found) return found;
+    }
+  }
+  return null;
+}
+
+/**
+ * A display name from whatever the privacy settings let through (LTI core 1.3 section 5.3.6), at most as long as the
+ * development sign-in allows: a longer name from the LMS is cut rather than refused, so nobody is locked out of a
+ * course for their name, and no name fills a gradebook page.
+ */
 export function displayNameOf(user: Launch["user"], subject: string): string {
+  return truncateText(fullNameOf(user, subject), DISPLAY_NAME_MAX);
+}
+
+function fullNameOf(user: Launch["user"], subject: string): string {
   const full = user.name?.trim();
   if (full) return full;
   const parts = [user.given_name, user.family_name].map((p) => p?.trim()).filter(Boolean);

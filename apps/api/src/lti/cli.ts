@@ -3,12 +3,12 @@
 // not running (the two cannot share it).
 import { isAbsolute, resolve } from "node:path";
 import { parseArgs } from "node:util";
-import { ConfigError, loadConfig, type Config } from "../config.ts";
+import { ConfigError, keyBytes, loadConfig, type Config } from "../config.ts";
 import { closeDb, createDb, type Db } from "../db/client.ts";
 import { startEmbeddedPostgres, type EmbeddedDatabase } from "../db/embedded.ts";
 import { applyMigrations, pendingMigrationsAt, repoRoot } from "../db/migrations.ts";
 import { createAdminToken } from "./admin-auth.ts";
-import { ensureToolKey, listToolKeys, rotateToolKey } from "./keys.ts";
+import { ensureToolKey, listToolKeys, rotateToolKey, useKeyEncryption } from "./keys.ts";
 import {
   addDeployment,
   listPlatforms,
@@ -149,6 +149,8 @@ export async function runCli(argv: string[], db: Db, config: Config): Promise<nu
 }
 
 async function main(): Promise<number> {
+  // What it writes into DATA_DIR (the embedded database) is this user's alone, as for the server (main.ts).
+  process.umask(0o077);
   let config: Config;
   try {
     config = loadConfig();
@@ -167,7 +169,9 @@ async function main(): Promise<number> {
       url = embedded.url;
     }
     if ((await pendingMigrationsAt(url)).length > 0) await applyMigrations(url);
-    db = createDb(url, 2);
+    db = createDb(url, { poolSize: 2 });
+    // Keys this command writes (`keys rotate`) are sealed as the server seals them (lti/key-encryption.ts).
+    useKeyEncryption(db, config.LTI_KEY_ENCRYPTION_KEY ? keyBytes(config.LTI_KEY_ENCRYPTION_KEY) : null);
     return await runCli(process.argv.slice(2), db, config);
   } catch (err) {
     if (err instanceof UsageError || err instanceof PlatformError || err instanceof ConfigError) {

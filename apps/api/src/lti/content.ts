@@ -3,6 +3,7 @@
 import { resolve } from "node:path";
 import { cataloguePaths, loadCatalogue, type Catalogue } from "@volumevisual/datasets";
 import type { Config } from "../config.ts";
+import { catalogueRoot } from "../datasets/catalogue-root.ts";
 import type { Db } from "../db/client.ts";
 import { repoRoot } from "../db/migrations.ts";
 import { currentQuizVersionId, quizVersion } from "../quiz/quiz-store.ts";
@@ -49,15 +50,12 @@ export async function quizChoices(db: Db): Promise<QuizChoice[]> {
 const catalogues = new Map<string, Promise<Catalogue>>();
 
 export function catalogueFor(config: Pick<Config, "DATASETS_ROOT" | "DATA_DIR">): Promise<Catalogue> {
-  const root = config.DATASETS_ROOT ? resolve(repoRoot, config.DATASETS_ROOT) : undefined;
-  const key = root ?? "";
-  let c = catalogues.get(key);
+  const root = catalogueRoot(config.DATASETS_ROOT);
+  let c = catalogues.get(root);
   if (!c) {
-    c = loadCatalogue(
-      cataloguePaths({ ...(root ? { root } : {}), cache: resolve(repoRoot, config.DATA_DIR, "datasets") }),
-    );
-    c.catch(() => catalogues.delete(key));
-    catalogues.set(key, c);
+    c = loadCatalogue(cataloguePaths({ root, cache: resolve(repoRoot, config.DATA_DIR, "datasets") }));
+    c.catch(() => catalogues.delete(root));
+    catalogues.set(root, c);
   }
   return c;
 }

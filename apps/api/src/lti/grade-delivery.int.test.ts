@@ -5,7 +5,7 @@
 // score of a student is newer than the last (the test LMS refuses others with 409, as Moodle does), a slow LMS does
 // not let a second worker take a stream being sent, and a score whose acknowledgement was lost is sent again.
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { ROLE, type LmsCourse, type LmsUser } from "../../../../e2e/test-lms/index.ts";
+import { ROLE, type LmsCourse, type LmsUser } from "@volumevisual/test-lms";
 import { closeDb, createDb } from "../db/client.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
 import { waitFor } from "../testing/wait.ts";

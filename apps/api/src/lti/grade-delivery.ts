@@ -311,8 +311,16 @@ async function deliveryTarget(db: Db, row: OutboxRow): Promise<Target> {
   });
   const platform = placement.course.ltiContext?.deployment.platform;
   if (!platform) throw new ServiceError("this course's LMS registration was removed");
-  const user = await db.user.findUniqueOrThrow({ where: { id: row.userId }, select: { subject: true, issuer: true } });
-  if (user.issuer !== platform.issuer) throw new ServiceError("this student did not come from the course's LMS");
+  const user = await db.user.findUniqueOrThrow({
+    where: { id: row.userId },
+    select: { subject: true, issuer: true, clientId: true },
+  });
+  // A `sub` means this person only to the registration it came through: another registration of the same issuer
+  // must never receive it.
+  const fromPlatform = (who: { issuer: string; clientId: string }) =>
+    who.issuer === platform.issuer && who.clientId === platform.clientId;
+  if (!fromPlatform(placement.course) || !fromPlatform(user))
+    throw new ServiceError("this student did not come from the course's LMS registration");
   let scoreMaximum = row.scoreMaximum;
   if (placement.quizId)
     scoreMaximum = (await quizVersion(db, await currentQuizVersionId(db, placement.quizId))).maxScore;

@@ -15,7 +15,9 @@ import {
   type JWK,
   type JWTPayload,
 } from "jose";
+import { ConfigError } from "../config.ts";
 import { sql, type Db } from "../db/client.ts";
+import { isSealed, KeyEncryptionError, openJwk, sealJwk } from "./key-encryption.ts";
 
 /** How long a retired key stays in the published set: longer than any platform caches a tool's JWKS. */
 export const KEY_GRACE_MS = 7 * 24 * 60 * 60 * 1000;
@@ -34,14 +36,50 @@ interface Signing {
   until: number;
 }
 const signingCache = new WeakMap<Db, Signing>();
+/** The key that seals private keys at rest (LTI_KEY_ENCRYPTION_KEY), per database; none: stored plain, as before. */
+const sealingKeys = new WeakMap<Db, Buffer>();
 
-async function newKeyRow(): Promise<{ kid: string; publicJwk: JWK; privateJwk: JWK }> {
+/** From now on, private keys written through `db` are sealed with `key`, and sealed ones are opened with it. */
+export function useKeyEncryption(db: Db, key: Buffer | null): void {
+  if (key) sealingKeys.set(db, key);
+  else sealingKeys.delete(db);
+  signingCache.delete(db);
+}
+
+async function newKeyRow(db: Db): Promise<{ kid: string; publicJwk: JWK; privateJwk: object }> {
   const { publicKey, privateKey } = await generateKeyPair("RS256", { modulusLength: 2048, extractable: true });
   const publicJwk = await exportJWK(publicKey);
   const privateJwk = await exportJWK(privateKey);
   const kid = await calculateJwkThumbprint(publicJwk);
   const meta = { kid, alg: "RS256", use: "sig" };
-  return { kid, publicJwk: { ...publicJwk, ...meta }, privateJwk: { ...privateJwk, ...meta } };
+  const key = sealingKeys.get(db);
+  const stored = { ...privateJwk, ...meta };
+  return { kid, publicJwk: { ...publicJwk, ...meta }, privateJwk: key ? sealJwk(stored, key, kid) : stored };
+}
+
+/**
+ * At start: checks that every stored private key opens (a ConfigError otherwise: a wrong or missing
+ * LTI_KEY_ENCRYPTION_KEY must stop the server at once, not the first launch), and seals the ones stored plain when
+ * a key is set. Returns how many it sealed.
+ */
+export async function sealToolKeys(db: Db): Promise<number> {
+  const key = sealingKeys.get(db) ?? null;
+  const rows = await db.ltiToolKey.findMany({ select: { kid: true, privateJwk: true } });
+  let sealed = 0;
+  for (const row of rows) {
+    let jwk: JWK;
+    try {
+      jwk = openJwk(row.privateJwk, key, row.kid);
+    } catch (err) {
+      if (err instanceof KeyEncryptionError) throw new ConfigError(err.message);
+      throw err;
+    }
+    if (key && !isSealed(row.privateJwk)) {
+      await db.ltiToolKey.update({ where: { kid: row.kid }, data: { privateJwk: sealJwk(jwk, key, row.kid) } });
+      sealed++;
+    }
+  }
+  return sealed;
 }
 
 /** Makes the first key if there is none. Safe when several API processes start at once (advisory lock). */
@@ -52,7 +90,7 @@ export async function ensureToolKey(db: Db): Promise<void> {
     await client.query("SELECT pg_advisory_xact_lock(hashtext('volumevisual:lti-tool-keys'))");
     const { rows } = await client.query(`SELECT kid FROM "LtiToolKey" WHERE "retiredAt" IS NULL LIMIT 1`);
     if (rows.length === 0) {
-      const k = await newKeyRow();
+      const k = await newKeyRow(db);
       await client.query(`INSERT INTO "LtiToolKey" (kid, "publicJwk", "privateJwk") VALUES ($1, $2, $3)`, [
         k.kid,
         JSON.stringify(k.publicJwk),
@@ -70,7 +108,7 @@ export async function ensureToolKey(db: Db): Promise<void> {
 
 /** A new signing key; the previous ones are retired (still published for KEY_GRACE_MS, then removed). */
 export async function rotateToolKey(db: Db): Promise<ToolKeyInfo> {
-  const k = await newKeyRow();
+  const k = await newKeyRow(db);
   const row = await db.$transaction(async (tx) => {
     await tx.$queryRaw`SELECT 1 AS locked FROM pg_advisory_xact_lock(hashtext('volumevisual:lti-tool-keys'))`;
     await tx.ltiToolKey.updateMany({ where: { retiredAt: null }, data: { retiredAt: new Date() } });
@@ -109,7 +147,7 @@ async function signing(db: Db): Promise<Signing> {
     await ensureToolKey(db);
     row = await db.ltiToolKey.findFirstOrThrow({ where: { retiredAt: null }, orderBy: { createdAt: "desc" } });
   }
-  const key = (await importJWK(row.privateJwk as JWK, "RS256")) as CryptoKey;
+  const key = (await importJWK(openJwk(row.privateJwk, sealingKeys.get(db) ?? null, row.kid), "RS256")) as CryptoKey;
   const s = { kid: row.kid, key, until: Date.now() + SIGNING_CACHE_MS };
   signingCache.set(db, s);
   return s;

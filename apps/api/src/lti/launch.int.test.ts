@@ -2,7 +2,7 @@
 // RS256 id_token, the tool signs the person in and sends them where their role and the link say. Deep linking
 // round trip, link set-up, roles, the session handoff for cookie-less frames, and platform storage.
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { ROLE, type LmsCourse, type LmsUser } from "../../../../e2e/test-lms/index.ts";
+import { ROLE, type LmsCourse, type LmsUser } from "@volumevisual/test-lms";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
 import {
   Browser,

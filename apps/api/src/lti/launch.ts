@@ -10,6 +10,7 @@ import { createSession, type CreatedSession } from "../auth/session.ts";
 import { LaunchError, displayNameOf, type Launch } from "./claims.ts";
 import { findContent, requestedContent, type LinkContent } from "./content.ts";
 import { deepLinkToken, linkSetupToken } from "./deep-linking.ts";
+import { learnFrameOrigins } from "./frame-ancestors.ts";
 import { mapRoles } from "./roles.ts";
 import { verifyIdToken } from "./validate.ts";
 
@@ -69,8 +70,9 @@ async function resolveLink(db: Db, config: LaunchConfig, launch: Launch): Promis
   if (!rl) return { existing: null, content: null };
   const course = await db.course.findUnique({
     where: {
-      issuer_deploymentId_contextId: {
+      issuer_clientId_deploymentId_contextId: {
         issuer: launch.issuer,
+        clientId: launch.clientId,
         deploymentId: launch.deploymentId,
         contextId: launch.context.id,
       },
@@ -129,14 +131,14 @@ export async function completeLaunch(
     );
 
   const session = await createSession(db, {
+    // The registration whose key verified this token (verifyIdToken checked iss and aud against it).
+    registration: { issuer: launch.issuer, clientId: launch.clientId },
     user: {
-      issuer: launch.issuer,
       subject: launch.subject,
       displayName: displayNameOf(launch.user, launch.subject),
       ...(launch.user.email !== undefined && { email: launch.user.email }),
     },
     course: {
-      issuer: launch.issuer,
       deploymentId: launch.deploymentId,
       contextId: launch.context.id,
       title: launch.context.title ?? launch.context.label ?? "Course",
@@ -145,6 +147,7 @@ export async function completeLaunch(
     role,
   });
   const courseId = session.courseId;
+  await learnFrameOrigins(db, login.platform.id, launch);
   await db.ltiContext.upsert({
     where: { courseId },
     create: { courseId, deploymentId: deployment.id, membershipsUrl: launch.nrps?.context_memberships_url ?? null },

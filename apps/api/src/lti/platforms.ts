@@ -1,8 +1,10 @@
 // Platforms (LMS registrations) and their deployments, any number of them: the one store behind the admin page,
 // `npm run lti -- platform ...` and dynamic registration. Every input is validated here, once.
+import { storableText } from "@volumevisual/quiz-schema";
 import { z } from "zod";
 import type { Db } from "../db/client.ts";
 import { retryOnUniqueViolation } from "../db/retry.ts";
+import { forgetFrameAncestors } from "./frame-ancestors.ts";
 
 const httpUrl = z
   .string()
@@ -11,13 +13,13 @@ const httpUrl = z
 
 export const PlatformInputSchema = z.object({
   issuer: httpUrl,
-  clientId: z.string().trim().min(1, "is required").max(255),
-  name: z.string().trim().max(120).default(""),
+  clientId: storableText(z.string().trim().min(1, "is required").max(255)),
+  name: storableText(z.string().trim().max(120)).default(""),
   authUrl: httpUrl,
   tokenUrl: httpUrl,
   jwksUrl: httpUrl,
   tokenAudience: httpUrl.optional(),
-  deploymentIds: z.array(z.string().trim().min(1).max(255)).default([]),
+  deploymentIds: z.array(storableText(z.string().trim().min(1).max(255))).default([]),
   source: z.enum(["cli", "admin", "dynamic"]),
   productFamily: z.string().max(60).default(""),
 });
@@ -61,7 +63,12 @@ export class PlatformError extends Error {
   override name = "PlatformError";
 }
 
-/** Adds a platform, or updates the one with the same issuer and client id; adds the deployments given. */
+/**
+ * Adds a platform and the deployments given. The administrator (admin page, `npm run lti`) may update the one with
+ * the same issuer and client id; dynamic registration never does: an issuer + client id pair names one
+ * registration, and whoever registers again with one that exists could otherwise swap its keys and speak for its
+ * users.
+ */
 export async function savePlatform(db: Db, input: PlatformInput): Promise<PlatformView> {
   const parsed = PlatformInputSchema.safeParse(input);
   if (!parsed.success) {
@@ -78,14 +85,26 @@ export async function savePlatform(db: Db, input: PlatformInput): Promise<Platfo
     source: p.source,
     productFamily: p.productFamily,
   };
-  const row = await retryOnUniqueViolation(() =>
-    db.ltiPlatform.upsert({
-      where: { issuer_clientId: { issuer: p.issuer, clientId: p.clientId } },
-      create: { issuer: p.issuer, clientId: p.clientId, ...data },
-      update: data,
-    }),
-  );
+  const row =
+    p.source === "dynamic"
+      ? await db.ltiPlatform
+          .create({ data: { issuer: p.issuer, clientId: p.clientId, ...data } })
+          .catch((err: unknown) => {
+            if ((err as { code?: string }).code === "P2002")
+              throw new PlatformError(
+                `${p.issuer} with client id ${p.clientId} is registered already; an administrator can change or remove it on the admin page`,
+              );
+            throw err;
+          })
+      : await retryOnUniqueViolation(() =>
+          db.ltiPlatform.upsert({
+            where: { issuer_clientId: { issuer: p.issuer, clientId: p.clientId } },
+            create: { issuer: p.issuer, clientId: p.clientId, ...data },
+            update: data,
+          }),
+        );
   for (const deploymentId of p.deploymentIds) await addDeployment(db, row.id, deploymentId);
+  forgetFrameAncestors(db);
   return getPlatform(db, row.id);
 }
 
@@ -101,7 +120,9 @@ export async function listPlatforms(db: Db): Promise<PlatformView[]> {
 }
 
 export async function addDeployment(db: Db, platformId: string, deploymentId: string, label = ""): Promise<void> {
-  const id = z.string().trim().min(1).max(255).parse(deploymentId);
+  const parsed = storableText(z.string().trim().min(1).max(255)).safeParse(deploymentId);
+  if (!parsed.success) throw new PlatformError(`deployment id ${parsed.error.issues[0]?.message ?? "is invalid"}`);
+  const id = parsed.data;
   await retryOnUniqueViolation(() =>
     db.ltiDeployment.upsert({
       where: { platformId_deploymentId: { platformId, deploymentId: id } },
@@ -119,6 +140,7 @@ export async function removeDeployment(db: Db, platformId: string, deploymentId:
 /** Removes a platform and its deployments. Its courses, users and grades stay (they are the school's records). */
 export async function removePlatform(db: Db, id: string): Promise<boolean> {
   const { count } = await db.ltiPlatform.deleteMany({ where: { id } });
+  forgetFrameAncestors(db);
   return count > 0;
 }
 
@@ -128,8 +150,4 @@ export async function platformsFor(db: Db, issuer: string, clientId?: string) {
     where: { issuer, ...(clientId ? { clientId } : {}) },
     orderBy: { createdAt: "asc" },
   });
-}
-
-export async function findDeployment(db: Db, platformId: string, deploymentId: string) {
-  return db.ltiDeployment.findUnique({ where: { platformId_deploymentId: { platformId, deploymentId } } });
 }

@@ -1,15 +1,37 @@
 // LTI Dynamic Registration 1.0: the platform opens /lti/register with `openid_configuration` and
 // `registration_token` (section 3.3); the tool reads the platform's OpenID configuration (section 3.5, checking that
 // its issuer belongs to the configuration URL's host), posts its client registration (section 3.6) with the token,
-// stores the platform and deployment it gets back, and tells the platform window to close (section 3.7).
+// stores the platform and deployment it gets back, and tells the platform window to close (section 3.7). Both URLs
+// come from whoever opened the page, so both are fetched through safe-fetch.ts (public addresses, https in
+// production, bounded in time and size).
 import { z } from "zod";
+import type { Config } from "../config.ts";
 import type { Db } from "../db/client.ts";
-import { savePlatform, type PlatformView } from "./platforms.ts";
+import { PlatformError, savePlatform, type PlatformView } from "./platforms.ts";
+import { guardedFetch, UnsafeFetchError, type FetchPolicy, type GuardedResponse } from "./safe-fetch.ts";
 import { safeJson } from "./services/token.ts";
 import { registrationRequest, TOOL_SCOPES } from "./tool-config.ts";
 import type { ToolUrls } from "./tool-url.ts";
 
-const TIMEOUT_MS = 15_000;
+/** A platform's configuration and its registration reply are a few kilobytes; real ones answer in about a second. */
+const TIMEOUT_MS = 5_000;
+const MAX_BYTES = 256 * 1024;
+
+/** What registration may fetch under this configuration. */
+export function registrationFetchPolicy(config: Pick<Config, "NODE_ENV" | "LTI_ALLOW_PRIVATE_URLS">): FetchPolicy {
+  return {
+    allowPrivate: config.LTI_ALLOW_PRIVATE_URLS === "on",
+    allowHttp: config.NODE_ENV !== "production",
+    timeoutMs: TIMEOUT_MS,
+    maxBytes: MAX_BYTES,
+  };
+}
+
+function privateHint(err: unknown): string {
+  return err instanceof UnsafeFetchError && /private|this machine/.test(err.message)
+    ? " (an LMS on this machine or its network can be registered in development with LTI_ALLOW_PRIVATE_URLS=on, or added by hand on the admin page)"
+    : "";
+}
 const url = z
   .string()
   .refine((s) => URL.canParse(s) && /^https?:$/.test(new URL(s).protocol), "must be an http(s) URL");
@@ -62,22 +84,28 @@ export function issuerMatchesConfigUrl(issuer: string, configUrl: string): boole
 
 export async function fetchPlatformConfiguration(
   configUrl: string,
-  registrationToken?: string,
+  registrationToken: string | undefined,
+  policy: FetchPolicy,
 ): Promise<PlatformConfiguration> {
   if (!URL.canParse(configUrl)) throw new RegistrationError("The LMS sent no valid openid_configuration URL.");
-  let res: Response;
+  let res: GuardedResponse;
   try {
-    res = await fetch(configUrl, {
-      headers: {
-        accept: "application/json",
-        ...(registrationToken && { authorization: `Bearer ${registrationToken}` }),
+    res = await guardedFetch(
+      configUrl,
+      {
+        headers: {
+          accept: "application/json",
+          ...(registrationToken && { authorization: `Bearer ${registrationToken}` }),
+        },
       },
-      signal: AbortSignal.timeout(TIMEOUT_MS),
-    });
+      policy,
+    );
   } catch (err) {
-    throw new RegistrationError(`The LMS's configuration at ${configUrl} could not be fetched (${String(err)}).`);
+    throw new RegistrationError(
+      `The LMS's configuration at ${configUrl} could not be fetched (${err instanceof Error ? err.message : String(err)})${privateHint(err)}.`,
+    );
   }
-  const parsed = PlatformConfigurationSchema.safeParse(safeJson(await res.text()));
+  const parsed = PlatformConfigurationSchema.safeParse(safeJson(res.text));
   if (!res.ok || !parsed.success) {
     const issue = parsed.success ? null : parsed.error.issues[0];
     throw new RegistrationError(
@@ -112,24 +140,30 @@ export async function registerWithPlatform(
   config: PlatformConfiguration,
   registrationToken: string | undefined,
   urls: ToolUrls,
+  policy: FetchPolicy,
 ): Promise<PlatformView> {
   const request = { ...registrationRequest(urls, productFamilyOf(config)), scope: requestedScopes(config).join(" ") };
-  let res: Response;
+  let res: GuardedResponse;
   try {
-    res = await fetch(config.registration_endpoint, {
-      method: "POST",
-      headers: {
-        "content-type": "application/json",
-        accept: "application/json",
-        ...(registrationToken && { authorization: `Bearer ${registrationToken}` }),
+    res = await guardedFetch(
+      config.registration_endpoint,
+      {
+        method: "POST",
+        headers: {
+          "content-type": "application/json",
+          accept: "application/json",
+          ...(registrationToken && { authorization: `Bearer ${registrationToken}` }),
+        },
+        body: JSON.stringify(request),
       },
-      body: JSON.stringify(request),
-      signal: AbortSignal.timeout(TIMEOUT_MS),
-    });
+      policy,
+    );
   } catch (err) {
-    throw new RegistrationError(`The LMS's registration endpoint could not be reached (${String(err)}).`);
+    throw new RegistrationError(
+      `The LMS's registration endpoint could not be reached (${err instanceof Error ? err.message : String(err)})${privateHint(err)}.`,
+    );
   }
-  const text = await res.text();
+  const text = res.text;
   if (!res.ok) throw new RegistrationError(`The LMS refused the registration (${res.status}): ${text.slice(0, 300)}`);
   const parsed = RegistrationResponseSchema.safeParse(safeJson(text));
   if (!parsed.success) throw new RegistrationError("The LMS accepted the registration but sent no client_id back.");
@@ -149,5 +183,8 @@ export async function registerWithPlatform(
     deploymentIds: deploymentId ? [deploymentId] : [],
     source: "dynamic",
     productFamily: productFamilyOf(config).slice(0, 60),
+  }).catch((err: unknown) => {
+    if (err instanceof PlatformError) throw new RegistrationError(`Not registered: ${err.message}.`);
+    throw err;
   });
 }

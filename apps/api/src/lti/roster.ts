@@ -1,9 +1,15 @@
-// The course roster from Names and Role Provisioning Services 2.0: the membership container (section 2.2, media
-// type application/vnd.ims.lti-nrps.v2.membershipcontainer+json), paged with Link rel="next" (section 2.4.2),
-// stored in RosterMember for the grading dashboard. Members the platform no longer lists are marked deleted,
-// never removed (their grades stay meaningful). A staff launch refreshes it in the background, at most every
+// The course roster from Names and Role Provisioning Services 2.0: the membership container (section 2.2, media type
+// application/vnd.ims.lti-nrps.v2.membershipcontainer+json), paged with Link rel="next" (section 2.4.2), stored in
+// RosterMember for the placement settings page (accommodations). Members the platform no longer lists are marked
+// deleted, never removed (their grades stay meaningful). A staff launch refreshes it in the background, at most every
 // ROSTER_REFRESH_MS; staff can ask for a refresh at any time.
-import type { CourseRole } from "@volumevisual/quiz-schema";
+import {
+  DISPLAY_NAME_MAX,
+  hasUnstorableCharacter,
+  replaceUnstorable,
+  truncateText,
+  type CourseRole,
+} from "@volumevisual/quiz-schema";
 import { z } from "zod";
 import type { AppContext } from "../context.ts";
 import type { Db } from "../db/client.ts";
@@ -14,15 +20,31 @@ export const ROSTER_REFRESH_MS = 10 * 60 * 1000;
 const MEDIA = "application/vnd.ims.lti-nrps.v2.membershipcontainer+json";
 const MAX_PAGES = 200;
 
+/**
+ * A name from the roster, as the launch's names (lti/claims.ts displayNameOf): at most DISPLAY_NAME_MAX characters.
+ * Characters Postgres cannot store become U+FFFD: a roster has no person to tell, and one odd name must not stop
+ * the whole course's sync.
+ */
+const rosterName = z.string().transform((s) => truncateText(replaceUnstorable(s), DISPLAY_NAME_MAX));
+
 /** NRPS 2.0 section 2.2 (membership container) and 2.3 (member). */
 export const MemberSchema = z.looseObject({
-  user_id: z.string().min(1),
+  user_id: z
+    .string()
+    .min(1)
+    .max(255)
+    .refine((s) => !hasUnstorableCharacter(s)),
   status: z.enum(["Active", "Inactive", "Deleted"]).default("Active"),
-  name: z.string().optional(),
-  given_name: z.string().optional(),
-  family_name: z.string().optional(),
-  email: z.string().optional(),
-  roles: z.array(z.string()).default([]),
+  name: rosterName.optional(),
+  given_name: rosterName.optional(),
+  family_name: rosterName.optional(),
+  email: z
+    .string()
+    .max(254)
+    .refine((s) => !hasUnstorableCharacter(s))
+    .optional()
+    .catch(undefined),
+  roles: z.array(z.string().refine((s) => !hasUnstorableCharacter(s))).default([]),
 });
 export const MembershipContainerSchema = z.looseObject({
   id: z.string().optional(),
@@ -73,8 +95,10 @@ export async function syncRoster(db: Db, courseId: string): Promise<number> {
     const now = new Date();
     await db.$transaction(async (tx) => {
       for (const m of members.values()) {
-        const displayName =
-          m.name?.trim() || [m.given_name, m.family_name].filter((s) => s?.trim()).join(" ") || m.email || m.user_id;
+        const displayName = truncateText(
+          m.name?.trim() || [m.given_name, m.family_name].filter((s) => s?.trim()).join(" ") || m.email || m.user_id,
+          DISPLAY_NAME_MAX,
+        );
         const data = {
           displayName,
           givenName: m.given_name ?? "",
@@ -114,10 +138,11 @@ export async function readRoster(db: Db, courseId: string): Promise<Roster> {
   const [ctx, rows, course] = await Promise.all([
     db.ltiContext.findUnique({ where: { courseId }, select: { rosterSyncedAt: true, rosterError: true } }),
     db.rosterMember.findMany({ where: { courseId }, orderBy: [{ familyName: "asc" }, { displayName: "asc" }] }),
-    db.course.findUniqueOrThrow({ where: { id: courseId }, select: { issuer: true } }),
+    db.course.findUniqueOrThrow({ where: { id: courseId }, select: { issuer: true, clientId: true } }),
   ]);
+  // A member's user id is the `sub` of their launches through this course's registration, and no other's.
   const users = await db.user.findMany({
-    where: { issuer: course.issuer, subject: { in: rows.map((r) => r.subject) } },
+    where: { issuer: course.issuer, clientId: course.clientId, subject: { in: rows.map((r) => r.subject) } },
     select: { id: true, subject: true },
   });
   const idOf = new Map(users.map((u) => [u.subject, u.id]));

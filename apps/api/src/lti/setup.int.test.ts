@@ -3,7 +3,7 @@
 // the admin page and its sign-in, and the roster from NRPS (paged).
 import { decodeProtectedHeader } from "jose";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { ROLE } from "../../../../e2e/test-lms/index.ts";
+import { ROLE } from "@volumevisual/test-lms";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
 import { createAdminToken } from "./admin-auth.ts";
 import { rotateToolKey, verifyToolJwt } from "./keys.ts";

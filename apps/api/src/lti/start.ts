@@ -3,7 +3,7 @@
 import type { Db } from "../db/client.ts";
 import type { Logger } from "../logger.ts";
 import { DEFAULT_DELIVERY, startGradeDelivery, type GradeDeliveryWorker } from "./grade-delivery.ts";
-import { ensureToolKey } from "./keys.ts";
+import { ensureToolKey, sealToolKeys, useKeyEncryption } from "./keys.ts";
 import { deleteStaleLogins } from "./login.ts";
 
 const workers = new WeakMap<Db, GradeDeliveryWorker>();
@@ -16,8 +16,12 @@ export function wakeGradeDelivery(db: Db): void {
 export async function startLti(
   db: Db,
   log: Logger,
-  options: { retryBaseMs?: number | undefined } = {},
+  options: { retryBaseMs?: number | undefined; keyEncryptionKey?: Buffer | null } = {},
 ): Promise<{ stop(): Promise<void> }> {
+  useKeyEncryption(db, options.keyEncryptionKey ?? null);
+  const sealed = await sealToolKeys(db);
+  if (sealed > 0)
+    log.info({ sealed }, "encrypted the tool's private keys stored before LTI_KEY_ENCRYPTION_KEY was set");
   await ensureToolKey(db);
   const worker = startGradeDelivery(db, log, {
     ...DEFAULT_DELIVERY,

@@ -4,7 +4,7 @@
 // refused for its own reason, and a refused launch stores nothing.
 import { createSign, generateKeyPairSync } from "node:crypto";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { ROLE } from "../../../../e2e/test-lms/index.ts";
+import { ROLE } from "@volumevisual/test-lms";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
 import { CLAIM } from "./claims.ts";
 import { forgetPlatformKeys } from "./platform-jwks.ts";

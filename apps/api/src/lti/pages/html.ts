@@ -1,6 +1,7 @@
 // Server-rendered LTI pages (launch relays, errors, the deep-linking picker, set-up and admin pages): a tagged
-// template that escapes every interpolated value, one page shell with a strict Content-Security-Policy (inline
-// scripts only with the response's nonce), and framing allowed (these pages live inside LMS iframes).
+// template that escapes every interpolated value, one page shell with a strict Content-Security-Policy (the inline
+// script and style only with the response's nonce, nothing else inline), and framing as the route allows
+// (`res.locals.frameAncestors`, set by the routes from lti/frame-ancestors.ts: these pages live in LMS iframes).
 import { randomBytes } from "node:crypto";
 import type { Response } from "express";
 
@@ -71,16 +72,24 @@ export interface PageOptions {
   status?: number;
 }
 
+/** Who may frame a page when its route says nothing: this origin only. */
+const DEFAULT_FRAME_ANCESTORS = "'self'";
+
 export function sendPage(res: Response, options: PageOptions): void {
   const nonce = randomBytes(16).toString("base64");
+  const frameAncestors =
+    typeof res.locals["frameAncestors"] === "string" ? res.locals["frameAncestors"] : DEFAULT_FRAME_ANCESTORS;
   res.status(options.status ?? 200);
   res.setHeader("Content-Type", "text/html; charset=utf-8");
   res.setHeader("Cache-Control", "no-store");
   res.setHeader("Referrer-Policy", "no-referrer");
+  res.setHeader("X-Content-Type-Options", "nosniff");
+  // form-action allows any http(s) target: the deep-linking return posts to the LMS's own URL.
   res.setHeader(
     "Content-Security-Policy",
-    `default-src 'self'; script-src 'nonce-${nonce}'; style-src 'unsafe-inline'; img-src 'self' data:; ` +
-      `connect-src 'self'; form-action 'self' https: http:; base-uri 'none'; object-src 'none'`,
+    `default-src 'self'; script-src 'nonce-${nonce}'; style-src 'nonce-${nonce}'; img-src 'self' data:; ` +
+      `connect-src 'self'; form-action 'self' https: http:; base-uri 'none'; object-src 'none'; ` +
+      `frame-ancestors ${frameAncestors}`,
   );
   const script = options.script
     ? html`<script nonce="${nonce}">
@@ -95,7 +104,7 @@ export function sendPage(res: Response, options: PageOptions): void {
           <meta name="viewport" content="width=device-width, initial-scale=1" />
           <link rel="icon" href="/favicon.svg" type="image/svg+xml" />
           <title>${options.title} · VolumeVisual</title>
-          <style>
+          <style nonce="${nonce}">
             ${new Html(STYLE)}
           </style>
         </head>

@@ -19,7 +19,6 @@ export const LineItemSchema = z.looseObject({
   resourceLinkId: z.string().optional(),
   tag: z.string().optional(),
 });
-export type LineItem = z.infer<typeof LineItemSchema>;
 
 /** AGS 2.0 section 3.4 (score publish service media type). */
 export const ScoreSchema = z.object({

@@ -1,7 +1,7 @@
 // Test helpers for LTI integration tests: a browser-like HTTP client (cookies, manual redirects, form posts), the
 // test LMS registered with a running tool, and launches either end to end through the LMS or with a hand-made
 // id_token after a real login (for tampering and the certification cases).
-import { startTestLms, type TestLms } from "../../../../../e2e/test-lms/index.ts";
+import { startTestLms, type TestLms } from "@volumevisual/test-lms";
 import { savePlatform } from "../platforms.ts";
 import type { TestServer } from "../../testing/test-server.ts";
 
