@@ -1,5 +1,5 @@
-// The camera controller with real input (issue 4, item 5): mouse drag rotates, right drag pans, the wheel zooms,
-// keys act, touch pinches and pans; every change reaches onViewChange.
+// The camera controller (packages/renderer/README.md, "Viewer") with real input: mouse drag rotates, right drag
+// pans, the wheel zooms, keys act, touch pinches and pans; every change reaches onViewChange.
 import { DEFAULT_VIEW, type View } from "@volumevisual/quiz-schema";
 import { cameraMatrices, projectToPixel, rotateVector } from "@volumevisual/renderer/core";
 import { createHeadlessRenderer } from "@volumevisual/renderer/headless";

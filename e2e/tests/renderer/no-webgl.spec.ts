@@ -1,5 +1,5 @@
-// Issue 4, item 4: without WebGL2 the viewer refuses with a typed error (never a black canvas), and the
-// server-rendered image the app shows instead comes from GET /api/render at renderImageUrl(params).
+// Without WebGL2 (packages/renderer/README.md, "Viewer") the viewer refuses with a typed error (never a black
+// canvas), and the server-rendered image the app shows instead comes from GET /api/render at renderImageUrl(params).
 import { defaultRenderParams } from "@volumevisual/quiz-schema";
 import { renderImageUrl } from "@volumevisual/renderer/core";
 import { createHeadlessRenderer } from "@volumevisual/renderer/headless";

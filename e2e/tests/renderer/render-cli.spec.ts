@@ -1,5 +1,6 @@
-// Issue 4, item 7: `npm run render` renders any importable file and shipped data sets to PNG files, one browser for
-// many parameter files, migrating old parameters, and says plainly what is wrong with a bad call.
+// The render CLI (packages/renderer/README.md, "Headless"): `npm run render` renders any importable file and
+// shipped data sets to PNG files, one browser for many parameter files, migrating old parameters, and says plainly
+// what is wrong with a bad call.
 import { execFile } from "node:child_process";
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";

@@ -1,5 +1,6 @@
-// Issue 4, items 2 and 6: with the opacity correction A = 1 - (1 - A0)^(s0/s) (paper eq. 1), the same scene at
-// sampling rates 0.5, 1, 2 and 4 gives nearly the same image (SSIM >= 0.98); without it, it does not.
+// With the opacity correction A = 1 - (1 - A0)^(s0/s) (paper eq. 1; packages/renderer/README.md, "Conventions"),
+// the same scene at sampling rates 0.5, 1, 2 and 4 gives nearly the same image (SSIM >= 0.98); without it, it does
+// not.
 import { compareImages, syntheticVolume, type RgbaImage } from "@volumevisual/renderer/core";
 import { createHeadlessRenderer } from "@volumevisual/renderer/headless";
 import { expect, test } from "../../fixtures.ts";

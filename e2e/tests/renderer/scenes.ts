@@ -158,6 +158,8 @@ export interface IrScene {
   volume: Volume;
   mesh: IsoMesh;
   params: RenderParams;
+  /** The fraction of the image the surface covers, worked out on paper (the comment at each scene). */
+  coverage: number;
 }
 
 export function irScenes(): IrScene[] {
@@ -169,17 +171,30 @@ export function irScenes(): IrScene[] {
     ],
     opacityNodes: [{ value: 0, opacity: 0.1 }],
   };
+  // The 32^3 volume's box spans 31 voxels a side, a diagonal of 31√3: one voxel is k = 2 / (31√3) = 0.037248
+  // object units. At 96 x 96 px the shorter side (96 px) spans 60° (f = √3) or, orthographic, 2 object units.
   return [
     {
+      // A sphere of radius r = 11 k = 0.40973 at the center, seen from 2 away: its outline is a disc of radius
+      // f r / √(4 - r²) = 0.36253 of the half-width, 17.401 px, π 17.401² = 951.3 px = 10.32% of 96². The mesh's
+      // outline is the 48-gon inscribed in it, 24 sin(7.5°) / π = 0.99715 of the disc: 10.29%.
       name: "sphere mesh, perspective",
       volume,
       mesh: sphereMesh([15.5, 15.5, 15.5], 11),
       params: baseParams(volume, { transferFunction: tf, isovalue: 180, background: "#102030" }),
+      coverage: 0.1029,
     },
     {
+      // Cut at y = 0.7 of the box (voxel 21.7; the z cut at voxel 6.2 misses the mesh), the box keeps 23 x 15.7 x 15
+      // voxels; drawn two-sided, its inside shows through the cut, so it covers the outline of that solid box. An
+      // orthographic view along the unit v (object space) shows a box of sides a, b, c as bc |vx| + ca |vy| + ab |vz|.
+      // The view turns 0.6 rad about (1, 1, 0) / √2, so v = the inverse turn of +z = (-sin 0.6 / √2, sin 0.6 / √2,
+      // cos 0.6) = (-0.39926, 0.39926, 0.82534): (235.5 + 345) 0.39926 + 361.1 0.82534 = 529.80 voxels², times
+      // (48 k)² px per voxel² = 1693.6 px = 18.38% of 96².
       name: "box mesh, cut, rotated, orthographic",
       volume,
       mesh: boxMesh([4, 6, 8], [27, 25, 23]),
+      coverage: 0.1838,
       params: baseParams(volume, {
         transferFunction: tf,
         isovalue: 40,

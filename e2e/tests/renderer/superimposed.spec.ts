@@ -1,7 +1,7 @@
-// The superimposed panel (the paper's future work, issue 5 item 10): the isosurface inside the direct volume
-// rendering with correct depth. The WebGL image (the surface drawn first, rays ending at its depth texture) must
-// match the CPU reference (reference/superimposed.ts: the rasterized surface, then rays stopped at its depth),
-// SSIM >= 0.99 and mean absolute error <= 2/255 per channel, as the other image tests.
+// The superimposed panel (the paper's future work): the isosurface inside the direct volume rendering with correct
+// depth. The WebGL image (the surface drawn first, rays ending at its depth texture) must match the CPU reference
+// (reference/superimposed.ts: the rasterized surface, then rays stopped at its depth) over the pixels either image
+// covers, with limits measured as reference.spec.ts's (agreement.ts).
 import {
   compareImages,
   quatFromAxisAngle,
@@ -13,11 +13,14 @@ import {
 import { createHeadlessRenderer } from "@volumevisual/renderer/headless";
 import { marchingCubes } from "@volumevisual/volume";
 import { expect, test } from "../../fixtures.ts";
+import { brokenLimits, compareToReference, type Limits } from "./agreement.ts";
 import { record } from "./report.ts";
 import { SIZE, baseParams } from "./scenes.ts";
 
-const SSIM_MIN = 0.99;
-const MEAN_ERROR_MAX = 2;
+// Measured: SSIM over the covered pixels >= 0.9953, mean error <= 0.29 levels; pixels off where the surface's
+// outline or a fold is drawn differently by the two rasterizers (4 on the sphere, 84 on marching cubes' Marschner-Lobb
+// surface; each scene's limit below), so no limit on the largest error.
+const LIMITS: Omit<Limits, "pixelsOffMax"> = { ssimMin: 0.99, meanErrorMax: 1, maxErrorMax: 255 };
 
 const sphere = syntheticVolume("sphere", { size: 32 });
 const ml = syntheticVolume("marschner-lobb", { size: 36 });
@@ -37,6 +40,7 @@ const scenes = [
   {
     name: "sphere: a translucent shell around its core's isosurface, unshaded volume, perspective",
     volume: sphere,
+    pixelsOffMax: 10,
     params: baseParams(sphere, {
       transferFunction: haze,
       isovalue: 150,
@@ -53,6 +57,7 @@ const scenes = [
   {
     name: "Marschner-Lobb: shaded volume, cut, orthographic, the surface through the cut",
     volume: ml,
+    pixelsOffMax: 150,
     params: baseParams(ml, {
       transferFunction: {
         colorNodes: [
@@ -85,16 +90,22 @@ for (const scene of scenes) {
     const renderer = await createHeadlessRenderer({ page, ...SIZE });
     const [gpu] = await renderer.renderImages(scene.params, { volume: scene.volume, mesh }, "superimposed");
     const cpu = renderSuperimposedReference(scene.volume, mesh, scene.params, SIZE);
-    const c = compareImages(gpu!, cpu);
+    const c = compareToReference(gpu!, cpu, scene.params);
     record(`superimposed: ${scene.name}`, c);
-    expect(c.ssim).toBeGreaterThanOrEqual(SSIM_MIN);
-    for (const e of c.meanAbsError) expect(e).toBeLessThanOrEqual(MEAN_ERROR_MAX);
+    const limits = { ...LIMITS, pixelsOffMax: scene.pixelsOffMax };
+    expect(brokenLimits(c, limits)).toEqual([]);
 
     // It shows both techniques: unlike the volume alone and unlike the surface alone (negative controls).
-    const dvrOnly = compareImages(gpu!, renderDvrReference(scene.volume, scene.params, SIZE));
-    const irOnly = compareImages(gpu!, renderIsosurfaceReference(scene.volume, mesh, scene.params, SIZE));
-    expect(dvrOnly.ssim).toBeLessThan(0.98);
-    expect(irOnly.ssim).toBeLessThan(0.98);
+    const dvrOnly = compareToReference(gpu!, renderDvrReference(scene.volume, scene.params, SIZE), scene.params);
+    const irOnly = compareToReference(
+      gpu!,
+      renderIsosurfaceReference(scene.volume, mesh, scene.params, SIZE),
+      scene.params,
+    );
+    record(`superimposed against the volume alone: ${scene.name}`, dvrOnly);
+    record(`superimposed against the surface alone: ${scene.name}`, irOnly);
+    expect(brokenLimits(dvrOnly, limits)).not.toEqual([]);
+    expect(brokenLimits(irOnly, limits)).not.toEqual([]);
   });
 }
 

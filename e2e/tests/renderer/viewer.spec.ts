@@ -1,5 +1,6 @@
-// The viewer as the app and the grader use it (issue 4, items 4 and 7): one context for both panels, frames only
-// on demand, recovery from a lost context, shader failures as structured errors, axes, exact background.
+// The viewer as the app and the grader use it (packages/renderer/README.md, "Viewer"): one context for both
+// panels, frames only on demand, recovery from a lost context, shader failures as structured errors, axes, exact
+// background.
 import { AXIS_COLORS, syntheticVolume, type RgbaImage } from "@volumevisual/renderer/core";
 import { createHeadlessRenderer } from "@volumevisual/renderer/headless";
 import { expect, test } from "../../fixtures.ts";

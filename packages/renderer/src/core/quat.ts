@@ -1,8 +1,6 @@
 // Quaternions [x, y, z, w] (three.js's order; RenderParams' view.rotation), for the camera controller's rotations.
 import type { Quat, Vec3 } from "./mat4.ts";
 
-export const IDENTITY_QUAT: Quat = [0, 0, 0, 1];
-
 /** a * b: the rotation b, then a. */
 export function multiplyQuat(a: Quat, b: Quat): [number, number, number, number] {
   const [ax, ay, az, aw] = a;

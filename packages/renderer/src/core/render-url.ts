@@ -1,6 +1,8 @@
 // The address of a server-rendered image (GET /api/render, apps/api/src/routes/render.ts) for an <img src>, where the
-// browser has no WebGL2: the parameters as base64url JSON, which the endpoint validates and migrates.
-import type { RenderParams } from "@volumevisual/quiz-schema";
+// browser has no WebGL2: the parameters as base64url JSON, which the endpoint validates and migrates. The address
+// always keeps to the endpoint's budget (quiz-schema api/render.ts): the size scaled down to its pixels, keeping the
+// aspect ratio (the page scales the picture up), and the sampling rate lowered to its cap.
+import { RENDER_MAX_SAMPLING_RATE, fitRenderSize, type RenderParams } from "@volumevisual/quiz-schema";
 
 export interface RenderImageUrlOptions {
   mode?: "dvr" | "ir" | "both" | "superimposed";
@@ -18,9 +20,14 @@ export function base64url(text: string): string {
 }
 
 export function renderImageUrl(params: RenderParams, options: RenderImageUrlOptions = {}): string {
-  const query = new URLSearchParams({ params: base64url(JSON.stringify(params)) });
+  const sampled =
+    params.samplingRate > RENDER_MAX_SAMPLING_RATE ? { ...params, samplingRate: RENDER_MAX_SAMPLING_RATE } : params;
+  const query = new URLSearchParams({ params: base64url(JSON.stringify(sampled)) });
   if (options.mode) query.set("mode", options.mode);
-  if (options.width) query.set("width", String(Math.round(options.width)));
-  if (options.height) query.set("height", String(Math.round(options.height)));
+  if (options.width || options.height) {
+    const size = fitRenderSize(options.width ?? 512, options.height ?? 512, options.mode ?? "dvr");
+    if (options.width) query.set("width", String(size.width));
+    if (options.height) query.set("height", String(size.height));
+  }
   return `${options.base ?? "/api/render"}?${query.toString()}`;
 }

@@ -1,6 +1,6 @@
 // The CPU reference of direct volume rendering: the same equations as shaders/dvr.frag.glsl, written plainly in
 // float64 TypeScript with none of the GPU path's shortcuts (no empty-space skipping, no texture hardware), so the
-// image tests compare the WebGL image against an independent computation (issue 4, item 6).
+// image tests compare the WebGL image against an independent computation (e2e/tests/renderer/reference.spec.ts).
 import type { RenderParams } from "@volumevisual/quiz-schema";
 import type { Volume } from "@volumevisual/volume";
 import { cameraMatrices, clippedBox, objectToIndex, volumeBox, type Viewport } from "../core/camera.ts";
