@@ -37,6 +37,8 @@ export default defineConfig({
       LOG_LEVEL: "warn",
       DEV_SIGNIN: "on",
       NODE_ENV: "test",
+      // The test LMS registers by dynamic registration from loopback (lti/safe-fetch.ts refuses that otherwise).
+      LTI_ALLOW_PRIVATE_URLS: "on",
       // One grading worker, as `npm start` runs: parameter answers are graded for real (tests/grading).
       GRADER_WORKERS: "1",
       ...(process.env["DATABASE_URL"] ? { DATABASE_URL: process.env["DATABASE_URL"] } : { DATA_DIR: ".data/e2e" }),

@@ -10,6 +10,7 @@ export const projects = [
   "packages/quiz-schema",
   "packages/volume",
   "packages/renderer",
+  "packages/test-lms",
   "apps/api",
   "apps/web",
   "datasets",

@@ -3,7 +3,7 @@
 // (the `named` registry below gives each its name); request bodies are inlined in their input form, where
 // defaults may be left out.
 import { z } from "zod";
-import type { RouteDoc } from "./api-route.ts";
+import { isBinary, type RouteDoc } from "./api-route.ts";
 
 export type JsonObject = Record<string, unknown>;
 
@@ -24,7 +24,8 @@ const errorText: Record<number, string> = {
   403: "The session's role may not do this",
   404: "No such resource in this course (or not yours)",
   409: "Conflicts with the current state (the code says which)",
-  503: "The server is starting",
+  429: "Too many requests of this client at once; Retry-After says when to ask again",
+  503: "The server is starting, busy, or its database cannot answer now; Retry-After says when to ask again",
 };
 
 function strip(schema: unknown): unknown {
@@ -78,11 +79,18 @@ export function openApiDocument(
   for (const route of routes) {
     const path = `/api${route.path.replace(/:([A-Za-z0-9_]+)/g, "{$1}")}`;
     const responses: Record<string, JsonObject> = {};
-    for (const [status, schema] of Object.entries(route.responses)) {
-      responses[status] = schema
-        ? { description: "OK", content: { "application/json": { schema: componentRef(schema) } } }
-        : { description: "Done, no content" };
+    for (const [status, declared] of Object.entries(route.responses)) {
+      if (isBinary(declared)) {
+        const schema = declared.schema
+          ? componentRef(declared.schema)
+          : { type: "string", contentMediaType: declared.binary };
+        responses[status] = { description: "OK", content: { [declared.binary]: { schema } } };
+      } else
+        responses[status] = declared
+          ? { description: "OK", content: { "application/json": { schema: componentRef(declared) } } }
+          : { description: "Done, no content" };
     }
+    if (route.etag) responses["304"] = { description: "Not modified: the If-None-Match ETag is still current" };
     const errors = new Set(route.errors);
     if (route.params || route.query || route.body) errors.add(400);
     if (route.access !== "public") {

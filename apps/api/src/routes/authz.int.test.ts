@@ -3,7 +3,10 @@
 // in; students A and B, a TA and an instructor of course X; a student and an instructor of course Y. Resources
 // belong to course X: a placement, A's running attempt, B's submitted attempt. Every reply to a student or to
 // nobody is also searched for answer keys, rubrics, reference parameters and notes.
-import type { AttemptView } from "@volumevisual/quiz-schema";
+import { mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { defaultRenderParams, type AttemptView } from "@volumevisual/quiz-schema";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { declaredRoutes } from "../http/api-route.ts";
 import { anonymous, type Client } from "../testing/clients.ts";
@@ -32,6 +35,12 @@ interface Rule {
 }
 
 const saveBody = { version: 1, value: { kind: "single-choice", optionId: "c" } };
+const renderParams = defaultRenderParams({ dataset: { id: "synthetic:sphere?size=16" }, valueRange: [0, 255] });
+/** A 1x1 PNG, standing in for an image the grader stored. */
+const TINY_PNG = Buffer.from(
+  "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNk+M9QDwADhgGAWjR9awAAAABJRU5ErkJggg==",
+  "base64",
+);
 
 // 401 unauthenticated, 403 wrong role, 404 not in your course / not yours.
 const RULES: Record<string, Rule> = {
@@ -82,6 +91,12 @@ const RULES: Record<string, Rule> = {
     path: (i) => `/api/placements/${i.placementX}/attempts`,
     // A resumes her running attempt (200); B, whose attempt is submitted, starts a second one (201).
     expect: [401, 200, 201, 403, 403, 404, 403],
+  },
+  // The grader's image of B's answer: staff always, B only once the scores are released, which the release rules
+  // below do (so this one comes first).
+  "get /attempts/:attemptId/questions/:questionId/images/:name.png": {
+    path: (i) => `/api/attempts/${i.attemptB}/questions/q6/images/student.png`,
+    expect: [401, 404, 403, 200, 200, 404, 404],
   },
   "post /placements/:placementId/release": {
     path: (i) => `/api/placements/${i.placementX}/release`,
@@ -164,6 +179,54 @@ const RULES: Record<string, Rule> = {
   // These test courses were not launched from an LMS, so there is no roster service to ask.
   "post /roster/sync": { path: () => "/api/roster/sync", expect: [401, 403, 403, 409, 409, 403, 409] },
   "get /openapi.json": { path: () => "/api/openapi.json", expect: [200, 200, 200, 200, 200, 200, 200] },
+  // Images of a question of A's running attempt: its student and the course's staff.
+  "get /attempts/:attemptId/questions/:questionId/reference.png": {
+    path: (i) => `/api/attempts/${i.attemptA}/questions/q18/reference.png?size=128`,
+    expect: [401, 200, 404, 200, 200, 404, 404],
+  },
+  "get /attempts/:attemptId/questions/:questionId/figures/:figureId.png": {
+    path: (i) => `/api/attempts/${i.attemptA}/questions/q21/figures/first.png?size=128`,
+    expect: [401, 200, 404, 200, 200, 404, 404],
+  },
+  // Shipped data sets render for anyone; a volume made in code needs a session.
+  "post /render": {
+    path: () => "/api/render",
+    body: { params: renderParams, width: 32, height: 32 },
+    expect: [401, 200, 200, 200, 200, 200, 200],
+  },
+  "get /render": {
+    path: () =>
+      `/api/render?params=${Buffer.from(JSON.stringify(renderParams)).toString("base64url")}&width=32&height=32`,
+    expect: [401, 200, 200, 200, 200, 200, 200],
+  },
+  // The data set catalogue is public; the smallest shipped data set is built on its first request.
+  "get /datasets": { path: () => "/api/datasets", expect: [200, 200, 200, 200, 200, 200, 200] },
+  "get /datasets/status": { path: () => "/api/datasets/status", expect: [200, 200, 200, 200, 200, 200, 200] },
+  "get /datasets/:id": { path: () => "/api/datasets/nucleon", expect: [200, 200, 200, 200, 200, 200, 200] },
+  "get /datasets/:id/variables/:variable/volume": {
+    path: () => "/api/datasets/nucleon/variables/value/volume",
+    expect: [200, 200, 200, 200, 200, 200, 200],
+  },
+  "get /datasets/:id/variables/:variable/render-params": {
+    path: () => "/api/datasets/nucleon/variables/value/render-params",
+    expect: [200, 200, 200, 200, 200, 200, 200],
+  },
+  "get /datasets/:id/variables/:variable/stats.json": {
+    path: () => "/api/datasets/nucleon/variables/value/stats.json",
+    expect: [200, 200, 200, 200, 200, 200, 200],
+  },
+  "get /datasets/:id/variables/:variable/similarity.json": {
+    path: () => "/api/datasets/nucleon/variables/value/similarity.json",
+    expect: [200, 200, 200, 200, 200, 200, 200],
+  },
+  "get /datasets/:id/variables/:variable/similarity.png": {
+    path: () => "/api/datasets/nucleon/variables/value/similarity.png",
+    expect: [200, 200, 200, 200, 200, 200, 200],
+  },
+  "get /datasets/:id/variables/:variable/meshes/:index": {
+    path: () => "/api/datasets/nucleon/variables/value/meshes/0",
+    expect: [200, 200, 200, 200, 200, 200, 200],
+  },
   // Last: it ends the caller's session.
   "delete /session": { path: () => "/api/session", expect: [401, 204, 204, 204, 204, 204, 204] },
 };
@@ -183,9 +246,11 @@ function secretKeys(value: unknown, path = "", out: string[] = []): string[] {
 let server: TestServer;
 let actors: Record<Actor, Client>;
 let ids: Ids;
+// Quiz images and data set builds go to a folder of this file's own.
+const dataDir = mkdtempSync(join(tmpdir(), "vv-authz-"));
 
 beforeAll(async () => {
-  server = await startTestServer({ DATABASE_URL: inject("databaseUrl") });
+  server = await startTestServer({ DATABASE_URL: inject("databaseUrl"), DATA_DIR: dataDir });
   const x = await testCourse(server, "authz-x");
   const y = await testCourse(server, "authz-y");
   actors = {
@@ -214,6 +279,18 @@ beforeAll(async () => {
       runAfter: new Date(Date.now() + 3600_000),
     },
   });
+  const hash = "a".repeat(64);
+  await db.gradingImage.upsert({
+    where: { hash },
+    create: { hash, png: TINY_PNG, width: 1, height: 1 },
+    update: {},
+  });
+  await db.questionScore.update({
+    where: { attemptId_questionId: { attemptId: attemptB.id, questionId: "q6" } },
+    data: {
+      images: { mode: "dvr", width: 1, height: 1, similarity: null, student: hash, reference: hash, difference: hash },
+    },
+  });
   const regrade = () =>
     db.regrade.create({
       data: { resourceLinkId: x.placementId, quizVersionId: attemptB.quizVersionId, status: "ready" },
@@ -230,6 +307,7 @@ beforeAll(async () => {
 });
 afterAll(async () => {
   await server?.close();
+  rmSync(dataDir, { recursive: true, force: true });
 });
 
 describe("authorization", () => {

@@ -5,7 +5,13 @@ import { tmpdir } from "node:os";
 import { resolve } from "node:path";
 import { gunzipSync } from "node:zlib";
 import { writeTestCatalogue } from "@volumevisual/datasets/testing";
-import { RenderParamsSchema } from "@volumevisual/quiz-schema";
+import {
+  DatasetCatalogueSchema,
+  DatasetSimilaritySchema,
+  DatasetStatsSchema,
+  DatasetViewSchema,
+  RenderParamsSchema,
+} from "@volumevisual/quiz-schema";
 import { decodeMesh } from "@volumevisual/volume";
 import { request } from "node:http";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
@@ -57,7 +63,10 @@ describe("GET /api/datasets", () => {
   it("lists the catalogue with each variable's files and build state", async () => {
     const res = await server.fetch("/api/datasets");
     expect(res.status).toBe(200);
-    const body = (await res.json()) as { datasets: DatasetView[] };
+    const json: unknown = await res.json();
+    // The shared schema describes every field the server sends, no more and no fewer.
+    expect(DatasetCatalogueSchema.parse(json)).toEqual(json);
+    const body = json as { datasets: DatasetView[] };
     expect(body.datasets.map((d) => [d.id, d.set])).toEqual([
       ["blobs", "study"],
       ["pair", "quiz"],
@@ -100,8 +109,12 @@ describe("GET /api/datasets", () => {
       expect(stats.headers.get("content-encoding")).toBe("gzip");
       const s = (await stats.json()) as { histogram: { counts: number[] }; gradient: { p99: number } };
       expect(s.histogram.counts).toHaveLength(256);
+      // The file the build wrote is what the shared schema says, field for field.
+      expect(DatasetStatsSchema.parse(s)).toEqual(s);
 
-      const detail = (await (await server.fetch("/api/datasets/blobs")).json()) as DatasetView;
+      const detailJson: unknown = await (await server.fetch("/api/datasets/blobs")).json();
+      expect(DatasetViewSchema.parse(detailJson)).toEqual(detailJson);
+      const detail = detailJson as DatasetView;
       const variable = detail.variables[0]!;
       expect(variable.build.state).toBe("built");
       const reps = variable.build.representatives ?? [];
@@ -113,6 +126,7 @@ describe("GET /api/datasets", () => {
         representatives: number[];
       };
       expect(map.representatives).toHaveLength(reps.length);
+      expect(DatasetSimilaritySchema.parse(map)).toEqual(map);
       expect(map.matrix.every((row, i) => row[i] === 1)).toBe(true);
 
       const mesh = await server.fetch(reps[0]!.url);

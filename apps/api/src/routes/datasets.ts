@@ -1,6 +1,8 @@
-// The data set catalogue over HTTP (issue 3, item 7). Volumes are the shipped files; everything derived (statistics,
-// similarity maps, meshes) comes from the build cache and is built on first request when it is not there yet:
-// the request waits up to WAIT_MS for it, then answers 503 with Retry-After and the build's progress.
+// The data set catalogue over HTTP (ARCHITECTURE.md, "Volume data and the data set catalogue"). Volumes are the
+// shipped files; everything derived (statistics, similarity maps, meshes) comes from the build cache and is built
+// on first request when it is not there yet: the request waits up to WAIT_MS for it, then answers 503 with
+// Retry-After and the build's progress. Every route is declared with defineRoute, its replies typed by the shared
+// schemas of @volumevisual/quiz-schema (api/datasets.ts); the files are binary bodies the handler streams.
 //   GET /api/datasets                                         the catalogue, with build state per variable
 //   GET /api/datasets/status                                  the background build: queued, building, failed
 //   GET /api/datasets/:id                                     one data set
@@ -10,10 +12,16 @@
 //   GET /api/datasets/:id/variables/:variable/similarity.json the isosurface similarity map and representatives
 //   GET /api/datasets/:id/variables/:variable/similarity.png  the map as a picture
 //   GET /api/datasets/:id/variables/:variable/meshes/:index   representative isosurface `index` (VVM1 binary)
-// Files carry strong ETags (content hashes) and are sent gzip-compressed to clients that accept it.
-import { createHash } from "node:crypto";
+// Files carry strong ETags (content hashes) and are sent gzip-compressed to clients that accept it; the JSON views
+// carry content ETags too.
 import { resolve } from "node:path";
 import {
+  DatasetBuildStatusSchema,
+  DatasetCatalogueSchema,
+  DatasetSimilaritySchema,
+  DatasetStatsSchema,
+  DatasetViewSchema,
+  RenderParamsSchema,
   datasetRenderParams,
   datasetVariable,
   type DatasetEntry,
@@ -21,15 +29,22 @@ import {
 } from "@volumevisual/quiz-schema";
 import { variableCacheDir, type BuildRecord, type Catalogue } from "@volumevisual/datasets";
 import { Router, type Request, type Response } from "express";
+import { z } from "zod";
 import type { AppContext } from "../context.ts";
 import { BuildFailedError } from "../datasets/builder.ts";
 import { sendFile } from "../datasets/serve-file.ts";
 import { createDatasetService, type DatasetService } from "../datasets/service.ts";
 import { datasetView, variableView, volumeFileName } from "../datasets/views.ts";
+import { defineRoute } from "../http/api-route.ts";
 import { HttpError, notFound } from "../http/errors.ts";
 
 /** How long a request waits for an output that is being built before it gets a 503 with progress. */
 export const WAIT_MS = 25_000;
+
+// Ids are checked by the handlers (a 404 that names what exists), not by the schemas.
+const Dataset = z.object({ id: z.string() });
+const Variable = Dataset.extend({ variable: z.string() });
+const Mesh = Variable.extend({ index: z.string() });
 
 export function datasetRoutes(
   ctx: AppContext,
@@ -37,18 +52,7 @@ export function datasetRoutes(
   waitMs = WAIT_MS,
 ): Router {
   const router = Router();
-
-  const sendJson = (req: Request, res: Response, body: unknown) => {
-    const text = JSON.stringify(body);
-    const etag = `"${createHash("sha256").update(text).digest("hex").slice(0, 32)}"`;
-    res.setHeader("ETag", etag);
-    res.setHeader("Cache-Control", "no-cache");
-    if (req.headers["if-none-match"] === etag) {
-      res.status(304).end();
-      return;
-    }
-    res.type("application/json").send(text);
-  };
+  const done = { status: 200 as const, body: undefined };
 
   async function find(
     id: string,
@@ -77,15 +81,18 @@ export function datasetRoutes(
   }
 
   /** The up-to-date build, waiting for it if needed; null after answering 503 (still building) itself. */
-  async function built(req: Request, res: Response): Promise<{ record: BuildRecord; dir: string } | null> {
-    const { catalogue, entry, variable } = await find(String(req.params["id"]), String(req.params["variable"]));
+  async function built(
+    res: Response,
+    params: { id: string; variable: string },
+  ): Promise<{ record: BuildRecord; dir: string } | null> {
+    const { catalogue, entry, variable } = await find(params.id, params.variable);
     const target = service.target(entry, variable);
     const dir = variableCacheDir(catalogue.paths, entry.id, variable.id);
     const cached = await service.cachedBuild(catalogue, target);
     if (cached) return { record: cached, dir };
     const coordinator = await service.coordinator();
     let timer: NodeJS.Timeout | undefined;
-    const timeout = new Promise<null>((done) => (timer = setTimeout(() => done(null), waitMs)));
+    const timeout = new Promise<null>((finish) => (timer = setTimeout(() => finish(null), waitMs)));
     try {
       const record = await Promise.race([coordinator.ensure(target), timeout]);
       if (record) return { record, dir };
@@ -109,56 +116,138 @@ export function datasetRoutes(
     return null;
   }
 
-  async function sendBuilt(req: Request, res: Response, name: string) {
-    const b = await built(req, res);
-    if (!b) return;
+  async function sendBuilt(req: Request, res: Response, params: z.output<typeof Variable>, name: string) {
+    const b = await built(res, params);
+    if (!b) return done;
     const file = b.record.files[name];
     if (!file) throw notFound(`This build has no ${name}.`);
     await sendFile(req, res, { path: resolve(b.dir, name), ...file });
+    return done;
   }
 
-  router.get("/datasets", async (req, res) => {
-    const catalogue = await service.catalogue();
-    const datasets = await Promise.all(catalogue.manifest.datasets.map((entry) => view(catalogue, entry)));
-    sendJson(req, res, { version: catalogue.manifest.version, datasets });
-  });
-
-  router.get("/datasets/status", async (req, res) => {
-    sendJson(req, res, (await service.coordinator()).overview());
-  });
-
-  router.get("/datasets/:id", async (req, res) => {
-    const { catalogue, entry } = await find(req.params.id);
-    sendJson(req, res, await view(catalogue, entry));
-  });
-
-  router.get("/datasets/:id/variables/:variable/volume", async (req, res) => {
-    const { catalogue, entry, variable } = await find(req.params.id, req.params.variable);
-    await sendFile(req, res, {
-      path: catalogue.fileOf(variable),
-      sha256: variable.fileSha256,
-      bytes: variable.fileBytes,
-      contentType: "application/octet-stream",
-      gzip: false,
-      downloadName: volumeFileName(entry, variable),
+  const file = (path: string, summary: string, name: string, body: { binary: string; schema?: z.ZodType }) =>
+    defineRoute(ctx, router, {
+      method: "get",
+      path: `/datasets/:id/variables/:variable/${path}`,
+      tag: "datasets",
+      summary,
+      description: "Built on first request; while it is being built, 503 with Retry-After and the build's progress.",
+      access: "public",
+      params: Variable,
+      responses: { 200: body },
+      errors: [404, 500],
+      etag: true,
+      handler: ({ req, res, params }) => sendBuilt(req, res, params, name),
     });
+
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/datasets",
+    tag: "datasets",
+    summary: "The data set catalogue, with each variable's files and the state of its build",
+    access: "public",
+    responses: { 200: DatasetCatalogueSchema },
+    etag: true,
+    handler: async () => {
+      const catalogue = await service.catalogue();
+      const datasets = await Promise.all(catalogue.manifest.datasets.map((entry) => view(catalogue, entry)));
+      return { status: 200 as const, body: { version: catalogue.manifest.version, datasets } };
+    },
   });
 
-  router.get("/datasets/:id/variables/:variable/render-params", async (req, res) => {
-    const { entry, variable } = await find(req.params.id, req.params.variable);
-    sendJson(req, res, datasetRenderParams(entry, variable.id));
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/datasets/status",
+    tag: "datasets",
+    summary: "The background build of derived outputs: queued, building, built, failed",
+    access: "public",
+    responses: { 200: DatasetBuildStatusSchema },
+    etag: true,
+    handler: async () => ({ status: 200 as const, body: (await service.coordinator()).overview() }),
   });
 
-  router.get("/datasets/:id/variables/:variable/stats.json", (req, res) => sendBuilt(req, res, "stats.json.gz"));
-  router.get("/datasets/:id/variables/:variable/similarity.json", (req, res) =>
-    sendBuilt(req, res, "similarity.json.gz"),
-  );
-  router.get("/datasets/:id/variables/:variable/similarity.png", (req, res) => sendBuilt(req, res, "similarity.png"));
-  router.get("/datasets/:id/variables/:variable/meshes/:index", async (req, res) => {
-    const index = Number(req.params.index);
-    if (!Number.isInteger(index) || index < 0)
-      throw notFound(`No mesh "${req.params.index}": meshes are numbered from 0.`);
-    await sendBuilt(req, res, `meshes/${index}.vvm.gz`);
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/datasets/:id",
+    tag: "datasets",
+    summary: "One data set",
+    access: "public",
+    params: Dataset,
+    responses: { 200: DatasetViewSchema },
+    errors: [404],
+    etag: true,
+    handler: async ({ params }) => {
+      const { catalogue, entry } = await find(params.id);
+      return { status: 200 as const, body: await view(catalogue, entry) };
+    },
+  });
+
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/datasets/:id/variables/:variable/volume",
+    tag: "datasets",
+    summary: "The shipped volume file (NRRD, VTI or NIfTI), to give to importVolume under the listing's fileName",
+    access: "public",
+    params: Variable,
+    responses: { 200: { binary: "application/octet-stream" } },
+    errors: [404],
+    etag: true,
+    handler: async ({ req, res, params }) => {
+      const { catalogue, entry, variable } = await find(params.id, params.variable);
+      await sendFile(req, res, {
+        path: catalogue.fileOf(variable),
+        sha256: variable.fileSha256,
+        bytes: variable.fileBytes,
+        contentType: "application/octet-stream",
+        gzip: false,
+        downloadName: volumeFileName(entry, variable),
+      });
+      return done;
+    },
+  });
+
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/datasets/:id/variables/:variable/render-params",
+    tag: "datasets",
+    summary: "The data set's defaults for this variable, as complete RenderParams",
+    access: "public",
+    params: Variable,
+    responses: { 200: RenderParamsSchema },
+    errors: [404],
+    etag: true,
+    handler: async ({ params }) => {
+      const { entry, variable } = await find(params.id, params.variable);
+      return { status: 200 as const, body: datasetRenderParams(entry, variable.id) };
+    },
+  });
+
+  file("stats.json", "The value histogram (256 bins) and gradient statistics", "stats.json.gz", {
+    binary: "application/json",
+    schema: DatasetStatsSchema,
+  });
+  file("similarity.json", "The isosurface similarity map and its representatives", "similarity.json.gz", {
+    binary: "application/json",
+    schema: DatasetSimilaritySchema,
+  });
+  file("similarity.png", "The isosurface similarity map as a picture", "similarity.png", { binary: "image/png" });
+
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/datasets/:id/variables/:variable/meshes/:index",
+    tag: "datasets",
+    summary: "Representative isosurface `index` (VVM1, in ascending isovalue order), built on first request",
+    access: "public",
+    params: Mesh,
+    responses: { 200: { binary: "application/vnd.volumevisual.mesh" } },
+    errors: [404, 500],
+    etag: true,
+    handler: async ({ req, res, params }) => {
+      const index = Number(params.index);
+      if (!/^\d+$/.test(params.index) || !Number.isSafeInteger(index))
+        throw notFound(`No mesh "${params.index}": meshes are numbered from 0.`);
+      return sendBuilt(req, res, params, `meshes/${index}.vvm.gz`);
+    },
   });
 
   return router;

@@ -1,8 +1,8 @@
 // The automatic grader as staff see it: the queue of a placement (waiting, running, failed with reasons, the last
 // hour's timings), retrying failed jobs, a question's score history, and regrades with their preview; and the
 // grader's three images of an answer (the student's render, the reference, their difference) as PNG, for staff
-// always and for the attempt's student after release. The images are a plain Express route, since defineRoute
-// replies are JSON; the rest are declared with defineRoute.
+// always and for the attempt's student after release (a binary body the handler writes). Every route is declared with
+// defineRoute.
 import {
   GradingStatusSchema,
   QuestionIdSchema,
@@ -12,13 +12,12 @@ import {
   RetryResultSchema,
   ScoreHistorySchema,
 } from "@volumevisual/quiz-schema";
-import { Router } from "express";
+import { Router, type Request, type Response } from "express";
 import { z } from "zod";
-import { sessionToken } from "../auth/cookies.ts";
-import { findSession } from "../auth/session.ts";
+import type { Auth } from "../auth/session.ts";
 import type { AppContext } from "../context.ts";
 import { defineRoute } from "../http/api-route.ts";
-import { forbidden, notFound, parseOr400, unauthorized } from "../http/errors.ts";
+import { forbidden, notFound } from "../http/errors.ts";
 import { applyRegrade, cancelRegrade, createRegrade, regradeList, regradeView } from "../grading/regrade.ts";
 import { gradingStatus, retryJobs } from "../grading/status.ts";
 import { attemptFor, isStaff, placementFor } from "../quiz/access.ts";
@@ -31,6 +30,8 @@ const PlacementRegrade = Placement.extend({ regradeId: z.uuid() });
 const Job = z.object({ jobId: z.uuid() });
 const AttemptQuestion = z.object({ attemptId: z.uuid(), questionId: QuestionIdSchema });
 const ImageParams = AttemptQuestion.extend({ name: z.enum(GRADED_IMAGE_NAMES) });
+/** `v`: the start of the image's content hash, as the score's image URLs carry it (cached for good when current). */
+const ImageQuery = z.object({ v: z.string().max(64).optional() });
 
 export function gradingRoutes(ctx: AppContext): Router {
   const router = Router();
@@ -172,11 +173,27 @@ export function gradingRoutes(ctx: AppContext): Router {
     },
   });
 
-  router.get("/attempts/:attemptId/questions/:questionId/images/:name.png", async (req, res) => {
-    const p = parseOr400(ImageParams, req.params, "params");
-    const token = sessionToken(req);
-    const auth = token ? await findSession(db(), token) : null;
-    if (!auth) throw unauthorized("Sign in first (your session may have expired).");
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/attempts/:attemptId/questions/:questionId/images/:name.png",
+    tag: "grading",
+    summary: "One of the grader's images of an answer: the student's render, the reference, or their difference",
+    description: "Staff always; the attempt's student once the scores are released. `?v=` names the content.",
+    access: ["student", "ta", "instructor"],
+    params: ImageParams,
+    query: ImageQuery,
+    responses: { 200: { binary: "image/png" } },
+    errors: [404],
+    etag: true,
+    handler: ({ auth, params, query, req, res }) => graderImage(auth, params, query.v, req, res),
+  });
+  async function graderImage(
+    auth: Auth,
+    p: z.output<typeof ImageParams>,
+    version: string | undefined,
+    req: Request,
+    res: Response,
+  ): Promise<{ status: 200; body: undefined }> {
     const attempt = await attemptFor(db(), auth, p.attemptId);
     if (!isStaff(auth) && !attempt.releasedAt)
       throw forbidden("The grader's images are shown with your scores, once they are released.");
@@ -190,13 +207,11 @@ export function gradingRoutes(ctx: AppContext): Router {
     const etag = `"${hash}"`;
     res.setHeader("ETag", etag);
     // The URL names the content (?v=), so the image behind it never changes; it stays private to its viewers.
-    const current = typeof req.query.v === "string" && hash.startsWith(req.query.v);
+    const current = version !== undefined && hash.startsWith(version);
     res.setHeader("Cache-Control", current ? "private, max-age=31536000, immutable" : "private, no-cache");
-    if (req.get("if-none-match") === etag) {
-      res.status(304).end();
-      return;
-    }
-    res.status(200).type("image/png").send(Buffer.from(image.png));
-  });
+    if (req.get("if-none-match") === etag) res.status(304).end();
+    else res.status(200).type("image/png").send(Buffer.from(image.png));
+    return { status: 200, body: undefined };
+  }
   return router;
 }

@@ -62,6 +62,29 @@ describe("GET /api/openapi.json", () => {
     }
   });
 
+  it("documents the data set, render and image routes, a binary body by its media type", () => {
+    const paths = doc["paths"] as Record<string, Record<string, Json>>;
+    const content = (path: string, method = "get") =>
+      Object.keys(((paths[path]?.[method]?.["responses"] as Json)["200"] as Json)["content"] ?? {});
+    expect(content("/api/datasets")).toEqual(["application/json"]);
+    expect(content("/api/datasets/{id}/variables/{variable}/volume")).toEqual(["application/octet-stream"]);
+    expect(content("/api/datasets/{id}/variables/{variable}/meshes/{index}")).toEqual([
+      "application/vnd.volumevisual.mesh",
+    ]);
+    expect(content("/api/render", "post")).toEqual(["image/png"]);
+    expect(content("/api/render")).toEqual(["image/png"]);
+    expect(content("/api/attempts/{attemptId}/questions/{questionId}/reference.png")).toEqual(["image/png"]);
+    expect(content("/api/attempts/{attemptId}/questions/{questionId}/figures/{figureId}.png")).toEqual(["image/png"]);
+    expect(content("/api/attempts/{attemptId}/questions/{questionId}/images/{name}.png")).toEqual(["image/png"]);
+    // A JSON file the build wrote is streamed, and documented by its shared schema.
+    const stats = paths["/api/datasets/{id}/variables/{variable}/stats.json"]?.["get"]?.["responses"] as Json;
+    expect(stats["200"]).toMatchObject({
+      content: { "application/json": { schema: { $ref: "#/components/schemas/DatasetStats" } } },
+    });
+    expect(stats).toHaveProperty("304");
+    expect(stats).toHaveProperty("503");
+  });
+
   it("describes the save request so that a client can be generated from it", () => {
     const put = (doc["paths"] as Record<string, Record<string, Json>>)[
       "/api/attempts/{attemptId}/answers/{questionId}"

@@ -1,43 +1,56 @@
 // How the dataset slice reaches the server and the isosurface worker: one interface, so the slice's ordering and
 // cancellation rules are tested without a server (store/dataset-slice.test.ts) and run on the real thing here.
-import { migrateRenderParams, type RenderParams } from "@volumevisual/quiz-schema";
+import {
+  DatasetCatalogueSchema,
+  DatasetSimilaritySchema,
+  DatasetStatsSchema,
+  DatasetViewSchema,
+  migrateRenderParams,
+  type DatasetCatalogue,
+  type DatasetRepresentative,
+  type DatasetSimilarity,
+  type DatasetStats,
+  type DatasetVariableView,
+  type DatasetView,
+  type RenderParams,
+} from "@volumevisual/quiz-schema";
 import { createIsosurfaceExtractor, type IsoMesh, type IsosurfaceExtractor } from "@volumevisual/renderer";
 import { decodeMesh, importVolume, type Volume } from "@volumevisual/volume";
-import {
-  CatalogueSchema,
-  DatasetViewSchema,
-  SimilaritySchema,
-  StatsSchema,
-  type Catalogue,
-  type DatasetView,
-  type Representative,
-  type Similarity,
-  type Stats,
-  type VariableView,
-} from "./api-schemas.ts";
 import { type BuildWait, type ByteProgress, fetchBuilt, fetchBytes, fetchJson } from "./http.ts";
 
 export interface DatasetDeps {
-  fetchCatalogue(signal?: AbortSignal): Promise<Catalogue>;
+  fetchCatalogue(signal?: AbortSignal): Promise<DatasetCatalogue>;
   fetchDataset(id: string, signal?: AbortSignal): Promise<DatasetView>;
-  fetchRenderParams(variable: VariableView, signal?: AbortSignal): Promise<RenderParams>;
-  fetchVolume(variable: VariableView, onProgress: (p: ByteProgress) => void, signal?: AbortSignal): Promise<Volume>;
-  fetchStats(variable: VariableView, onWait: (w: BuildWait) => void, signal?: AbortSignal): Promise<Stats>;
-  fetchSimilarity(variable: VariableView, onWait: (w: BuildWait) => void, signal?: AbortSignal): Promise<Similarity>;
-  fetchMesh(rep: Representative, onProgress: (p: ByteProgress) => void, signal?: AbortSignal): Promise<IsoMesh>;
+  fetchRenderParams(variable: DatasetVariableView, signal?: AbortSignal): Promise<RenderParams>;
+  fetchVolume(
+    variable: DatasetVariableView,
+    onProgress: (p: ByteProgress) => void,
+    signal?: AbortSignal,
+  ): Promise<Volume>;
+  fetchStats(
+    variable: DatasetVariableView,
+    onWait: (w: BuildWait) => void,
+    signal?: AbortSignal,
+  ): Promise<DatasetStats>;
+  fetchSimilarity(
+    variable: DatasetVariableView,
+    onWait: (w: BuildWait) => void,
+    signal?: AbortSignal,
+  ): Promise<DatasetSimilarity>;
+  fetchMesh(rep: DatasetRepresentative, onProgress: (p: ByteProgress) => void, signal?: AbortSignal): Promise<IsoMesh>;
   /** Marching cubes on the client (a Web Worker); rejects with an AbortError when a newer request replaces it. */
   extractMesh(volume: Volume, isovalue: number): Promise<IsoMesh>;
   dispose(): void;
 }
 
 /** A VVM1 mesh's size once inflated, roughly (for the progress bar; indices are delta-varints of 1-2 bytes). */
-export const decodedMeshBytes = (rep: Representative) => 64 + rep.vertices * 10 + rep.triangles * 4;
+export const decodedMeshBytes = (rep: DatasetRepresentative) => 64 + rep.vertices * 10 + rep.triangles * 4;
 
 export function httpDatasetDeps(): DatasetDeps {
   let extractor: IsosurfaceExtractor | null = null;
   let extractorVolume: Volume | null = null;
   return {
-    fetchCatalogue: async (signal) => CatalogueSchema.parse(await fetchJson("/api/datasets", signal)),
+    fetchCatalogue: async (signal) => DatasetCatalogueSchema.parse(await fetchJson("/api/datasets", signal)),
     fetchDataset: async (id, signal) =>
       DatasetViewSchema.parse(await fetchJson(`/api/datasets/${encodeURIComponent(id)}`, signal)),
     fetchRenderParams: async (variable, signal) =>
@@ -51,12 +64,12 @@ export function httpDatasetDeps(): DatasetDeps {
       return importVolume(bytes, variable.fileName);
     },
     fetchStats: (variable, onWait, signal) =>
-      fetchBuilt(variable.urls.stats, async (res) => StatsSchema.parse(await res.json()), {
+      fetchBuilt(variable.urls.stats, async (res) => DatasetStatsSchema.parse(await res.json()), {
         onWait,
         ...(signal ? { signal } : {}),
       }),
     fetchSimilarity: (variable, onWait, signal) =>
-      fetchBuilt(variable.urls.similarity, async (res) => SimilaritySchema.parse(await res.json()), {
+      fetchBuilt(variable.urls.similarity, async (res) => DatasetSimilaritySchema.parse(await res.json()), {
         onWait,
         ...(signal ? { signal } : {}),
       }),

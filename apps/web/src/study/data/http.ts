@@ -1,32 +1,13 @@
-// Fetching what the study component needs, with progress people can see (issue 5, item 8): bodies are read as
+// Fetching what the study component needs, with progress people can see: bodies are read as
 // streams and reported as they arrive, and outputs that the server is still building (503 with the build's
 // progress, apps/api routes/datasets.ts) are waited for and retried, reporting that progress too.
-import { BuildingErrorSchema } from "./api-schemas.ts";
-
-export class HttpError extends Error {
-  override name = "HttpError";
-  constructor(
-    readonly status: number,
-    message: string,
-    readonly code: string = "http_error",
-  ) {
-    super(message);
-  }
-}
+import { errorOf } from "../../lib/http/http-error.ts";
+import { DatasetBuildingErrorSchema } from "@volumevisual/quiz-schema";
 
 export interface ByteProgress {
   received: number;
   /** Bytes expected, when the server said (Content-Length of an uncompressed transfer); null when unknown. */
   total: number | null;
-}
-
-async function errorOf(res: Response): Promise<HttpError> {
-  try {
-    const body = (await res.json()) as { error?: { code?: string; message?: string } };
-    return new HttpError(res.status, body.error?.message ?? `The server answered ${res.status}.`, body.error?.code);
-  } catch {
-    return new HttpError(res.status, `The server answered ${res.status} ${res.statusText}.`);
-  }
 }
 
 /**
@@ -105,7 +86,7 @@ export async function fetchBuilt<T>(
     if (res.status !== 503 || attempt >= (options.maxWaits ?? 120)) throw await errorOf(res);
     let wait: BuildWait = { state: "building", stage: null, fraction: 0, message: "Being prepared on the server." };
     try {
-      const body = BuildingErrorSchema.parse(await res.json());
+      const body = DatasetBuildingErrorSchema.parse(await res.json());
       wait = {
         state: body.build?.state ?? "building",
         stage: body.build?.stage ?? null,
