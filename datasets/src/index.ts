@@ -8,7 +8,7 @@ export { catalogueDir, cataloguePaths, datasetsRoot, defaultCacheDir, variableCa
 // The validated catalogue.
 export type { Catalogue } from "./catalogue.ts";
 export { CatalogueError, loadCatalogue } from "./catalogue.ts";
-export { loadDatasetVolume, sharedCatalogue } from "./load-volume.ts";
+export { loadDatasetVolume } from "./load-volume.ts";
 
 // Build outputs: one folder per data set and variable, described by its build.json.
 export type { BuildOptions, BuildRecord, BuiltFile, Representative } from "./build/record.ts";

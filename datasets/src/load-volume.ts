@@ -1,23 +1,10 @@
-// A shipped volume by data set id, for Node callers (the headless renderer, the grader, tests).
+// A data set's volume by id from a loaded catalogue, in Node (the preview command).
 import type { Volume } from "@volumevisual/volume";
 import { importVolumeFile } from "@volumevisual/volume/node";
 import { datasetVariable } from "@volumevisual/quiz-schema";
-import { CatalogueError, loadCatalogue, type Catalogue } from "./catalogue.ts";
-import { cataloguePaths } from "./paths.ts";
+import { CatalogueError, type Catalogue } from "./catalogue.ts";
 
-let shared: Promise<Catalogue> | null = null;
-
-/** The catalogue in the repository, loaded once per process. */
-export function sharedCatalogue(): Promise<Catalogue> {
-  shared ??= loadCatalogue(cataloguePaths()).catch((err: unknown) => {
-    shared = null;
-    throw err;
-  });
-  return shared;
-}
-
-export async function loadDatasetVolume(id: string, variable?: string, catalogue?: Catalogue): Promise<Volume> {
-  const c = catalogue ?? (await sharedCatalogue());
+export async function loadDatasetVolume(c: Catalogue, id: string, variable?: string): Promise<Volume> {
   const entry = c.get(id);
   if (!entry) throw new CatalogueError(`no data set "${id}" in the catalogue`);
   const v = datasetVariable(entry, variable);

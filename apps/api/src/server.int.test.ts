@@ -20,9 +20,10 @@ describe("API on a real Postgres (DATABASE_URL)", () => {
   it("writes and reads back the LTI identity model through Prisma", async () => {
     const db = server.ctx.db();
     const subject = `sub-${Date.now()}-${Math.random()}`;
-    const user = await db.user.create({ data: { issuer: "https://lms.example.edu", subject, displayName: "Ada" } });
+    const registration = { issuer: "https://lms.example.edu", clientId: "client-1" };
+    const user = await db.user.create({ data: { ...registration, subject, displayName: "Ada" } });
     const course = await db.course.create({
-      data: { issuer: "https://lms.example.edu", deploymentId: "dep-1", contextId: subject, title: "SciVis 101" },
+      data: { ...registration, deploymentId: "dep-1", contextId: subject, title: "SciVis 101" },
     });
     await db.enrollment.create({ data: { userId: user.id, courseId: course.id, role: "ta" } });
     await db.resourceLink.create({
@@ -30,16 +31,16 @@ describe("API on a real Postgres (DATABASE_URL)", () => {
     });
 
     const found = await db.user.findUniqueOrThrow({
-      where: { issuer_subject: { issuer: "https://lms.example.edu", subject } },
+      where: { issuer_clientId_subject: { ...registration, subject } },
       include: { enrollments: { include: { course: { include: { resourceLinks: true } } } } },
     });
     expect(found.displayName).toBe("Ada");
     expect(found.enrollments).toHaveLength(1);
     expect(found.enrollments[0]?.role).toBe("ta");
     expect(found.enrollments[0]?.course.resourceLinks[0]?.quizId).toBe("volumevisual-paper");
-    await expect(
-      db.user.create({ data: { issuer: "https://lms.example.edu", subject, displayName: "twin" } }),
-    ).rejects.toThrow();
+    await expect(db.user.create({ data: { ...registration, subject, displayName: "twin" } })).rejects.toThrow();
+    // The same `sub` through another registration of the issuer is another person.
+    await db.user.create({ data: { ...registration, clientId: "client-2", subject, displayName: "namesake" } });
   });
 
   it("answers unknown API routes and bad JSON with the error shape, and no stack trace", async () => {

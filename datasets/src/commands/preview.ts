@@ -35,7 +35,7 @@ export async function previewCommand(argv: string[]): Promise<void> {
   if (!variable) throw new CatalogueError(`data set "${id}" has no variable "${values.variable ?? ""}"`);
   const out = values.out ?? `${id}${entry.variables.length > 1 ? `-${variable.id}` : ""}.png`;
   const params = datasetRenderParams(entry, variable.id);
-  const volume = await loadDatasetVolume(id, variable.id, catalogue);
+  const volume = await loadDatasetVolume(catalogue, id, variable.id);
   const bar = progressBar(`preview ${id}`);
   bar.update(0.05, "direct volume rendering");
   const dvr = renderDvrReference(volume, params, { width: size, height: size });

@@ -4,7 +4,7 @@
 // client assertion.
 //
 // The quiz is answered through the API from the student's launched page (the session the launch made), the same
-// calls the quiz player makes; see the closing note of issue 7 for switching it to the player's UI.
+// calls the quiz player makes (the player's own UI is covered by e2e/tests/quiz/).
 import type { Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";
 import { classroom, quizLink, until, type Classroom } from "./lms.ts";
@@ -74,8 +74,9 @@ test("a student's launch, submit and released score arrive in the LMS gradebook"
     const g = c.lms.model.grade(lineItem, c.student.id);
     return g?.gradingProgress === "FullyGraded" ? g : null;
   });
-  expect(graded).toMatchObject({ activityProgress: "Completed" });
-  expect(graded.scoreGiven).toBeGreaterThanOrEqual(4);
+  // Exactly the quiz's score: q2 answered with its key (c, 100 points), q1 given 4 by the instructor, the other 19
+  // questions unanswered; out of the quiz's 21 questions of 100 points each (quizzes/volumevisual-paper.yaml).
+  expect(graded).toMatchObject({ activityProgress: "Completed", scoreGiven: 104, scoreMaximum: 2100 });
   expect(c.lms.model.errors).toEqual([]);
 
   const deliveries = await api<{
@@ -90,8 +91,6 @@ test("a student's launch, submit and released score arrive in the LMS gradebook"
 
   // The student sees the grade where students look for it: the LMS's course page.
   await page.goto(c.lms.coursePageUrl(c.course.id, c.student.id, "window"));
-  await expect(page.locator(`[data-grade="${link.id}"]`)).toContainText(
-    `${graded.scoreGiven} / ${graded.scoreMaximum} (FullyGraded)`,
-  );
+  await expect(page.locator(`[data-grade="${link.id}"]`)).toContainText("104 / 2100 (FullyGraded)");
   await teacher.context().close();
 });

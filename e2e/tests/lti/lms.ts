@@ -1,7 +1,7 @@
-// Shared set-up of the LTI browser tests: the test LMS (e2e/test-lms) on "localhost" while the tool is reached at
+// Shared set-up of the LTI browser tests: the test LMS (packages/test-lms) on "localhost" while the tool is reached at
 // "127.0.0.1", so the tool in the LMS's iframe is a cross-site frame; registered with the tool by LTI Dynamic
 // Registration, done here as the LMS's admin page would (tests that show the registration UI do it in the browser).
-import { ROLE, startTestLms, type LmsCourse, type LmsUser, type TestLms } from "../../test-lms/index.ts";
+import { ROLE, startTestLms, type LmsCourse, type LmsUser, type TestLms } from "@volumevisual/test-lms";
 
 export { ROLE, type TestLms };
 

@@ -1,4 +1,4 @@
-// Issue 6, item 3: every change is saved without a Save button, at the latest 2 s after it even while the student
+// Every change is saved without a Save button, at the latest 2 s after it even while the student
 // keeps typing; a reload resumes at the same question with the answer in place; another device of the same
 // student sees the same answers; a stale write from the other device is refused as a conflict, told, and the
 // newer answer reloaded (never overwritten); a closed tab still sends its last change.

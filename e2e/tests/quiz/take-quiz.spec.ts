@@ -1,4 +1,4 @@
-// Issue 6, "Done when": a student of the demo course takes the shipped paper quiz in the browser from start to
+// A student of the demo course takes the shipped paper quiz in the browser from start to
 // submit, answering every kind of question (two parameter tasks by moving the real controls, one through the
 // DVR/IR switch), and every answer is in Postgres exactly as given; choice questions are scored on the server at
 // submit (checked against the YAML's keys); submit asks for confirmation and is idempotent; and the student's

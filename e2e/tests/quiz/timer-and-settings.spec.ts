@@ -1,4 +1,4 @@
-// Issue 6, items 3 and 6: the instructor's settings page (attempts, time limit, due date, extra time for one
+// The instructor's settings page (attempts, time limit, due date, extra time for one
 // student) takes effect for students, on a running attempt too; the timer shows the server's deadline and the
 // attempt is submitted at it, with the reason recorded; after release the student sees scores and feedback per
 // question, and before release the student's browser receives no key, rubric or reference parameter.
@@ -113,16 +113,26 @@ test("settings from the page take effect; after release the student sees scores 
     const tomorrow = new Date(Date.now() + 86_400_000);
     const local = `${tomorrow.getFullYear()}-${String(tomorrow.getMonth() + 1).padStart(2, "0")}-${String(tomorrow.getDate()).padStart(2, "0")}T17:30`;
     await form.getByLabel(/^Due date: Due at/).fill(local);
+    // The key by default waits for the due date; here it shows once the student's only attempt is used.
+    await form.getByRole("radio", { name: /^After the student's last attempt/ }).check();
     await saveSettings(instructor);
     const dueIso = await instructor.page.evaluate((l) => new Date(l).toISOString(), local);
 
     // The student's page and API follow them.
     await page.goto(`/quiz/${placementId}`);
     await expect(page.locator(".vv-facts")).toContainText("1 (1 left)");
+    await expect(page.locator(".vv-facts")).toContainText(
+      "Shown with your released scores once you have no attempt left",
+    );
     const placement = (await (await student.request.get(`/api/placements/${placementId}`)).json()) as {
       settings: { attemptsAllowed: number | null; dueAt: string | null; timeLimitMinutes: number | null };
     };
-    expect(placement.settings).toMatchObject({ attemptsAllowed: 1, dueAt: dueIso, timeLimitMinutes: null });
+    expect(placement.settings).toMatchObject({
+      attemptsAllowed: 1,
+      dueAt: dueIso,
+      timeLimitMinutes: null,
+      revealAnswers: "after_last_attempt",
+    });
 
     // A short attempt: one right and one wrong choice, a text answer; submitted.
     await openQuiz(page, placementId);

@@ -1,4 +1,4 @@
-// Issue 5, items 2, 4 and 11: every control changes the panels as it should, read from the panels' own saved
+// Every control changes the panels as it should, read from the panels' own saved
 // images. Both panels follow the shared view, cutting and lighting; the sampling rate changes the volume rendering
 // only, the isovalue the isosurface only; the superimposed view draws the surface inside the volume.
 import { expect, test } from "../../fixtures.ts";

@@ -1,4 +1,4 @@
-// Issue 5, items 1, 4-7 and 9: the parts of the interface a newcomer meets. The tour (skippable, remembered,
+// The parts of the interface a newcomer meets. The tour (skippable, remembered,
 // started again from Help), every control named by its visible label, Save image, phones with stacked panels
 // and touch, and every data set of the study set opening in both panels without a console error.
 import type { Page } from "@playwright/test";

@@ -1,4 +1,4 @@
-// Issue 5, items 4 and 8: the study set in the menu, /study opening the first of it, switching data sets and
+// The study set in the menu, /study opening the first of it, switching data sets and
 // variables, loading progress (the volume's bytes, the server's build), and no stale volume after a switch.
 import { expect, test } from "../../fixtures.ts";
 import {
@@ -44,10 +44,16 @@ test("switching data sets mid-load never leaves the old volume on screen", async
   await expect(page).toHaveURL(/\/study\/nucleon$/);
   const status = panel(page, DVR).getByRole("status").filter({ hasText: "Loading the volume" });
   await expect(status).toBeVisible();
-  // Nothing of the fuel volume is left: the panel shows its background only (the status card hidden).
+  // Nothing of the fuel volume is left: the panel shows its background only (the status card hidden, through the
+  // CSSOM: a screenshot's `style` option adds a <style> element, which the page's Content-Security-Policy refuses).
+  const cards = panel(page, DVR).locator(".vv-panel-status");
+  const setVisibility = (v: string) =>
+    cards.evaluateAll((els, value) => els.forEach((e) => ((e as HTMLElement).style.visibility = value)), v);
+  await setVisibility("hidden");
   const shot = await panel(page, DVR)
     .getByRole("group", { name: "Direct volume rendering view" })
-    .screenshot({ style: ".vv-panel-status { visibility: hidden; }", path: "/tmp/vv-study/stale.png" });
+    .screenshot({ path: "/tmp/vv-study/stale.png" });
+  await setVisibility("");
   const blank = await page.evaluate(async (b64) => {
     const bitmap = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))]));
     const c = new OffscreenCanvas(bitmap.width, bitmap.height);

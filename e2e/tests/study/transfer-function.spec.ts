@@ -1,4 +1,4 @@
-// Issue 5, items 3 and 11: the transfer function editor under the volume rendering and the color picker under the
+// The transfer function editor under the volume rendering and the color picker under the
 // isosurface, wired to the study component's store: editing the function changes the volume rendering, recoloring
 // the stop around the isovalue changes the isosurface too (the paper's "normalized isovalue indexes the color
 // transfer function"), and undo brings the images back exactly.

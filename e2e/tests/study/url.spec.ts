@@ -1,4 +1,4 @@
-// Issue 5, items 4 and 7: the whole view state is in the address, so a shared link restores the same pixels;
+// The whole view state is in the address, so a shared link restores the same pixels;
 // Reset All brings back the data set's defaults (and the bare address), and can be undone.
 import type { Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";

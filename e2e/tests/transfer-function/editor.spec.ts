@@ -1,5 +1,5 @@
 // The transfer function editor and the color picker in Chromium, mounted by apps/web/harness exactly as the study
-// component wires them (issue 5, items 3, 6 and 9): pointer, keyboard and touch editing, undo steps per gesture,
+// component wires them: pointer, keyboard and touch editing, undo steps per gesture,
 // data units on screen, the isovalue marker, the picker applying to the selection, and crisp resizing canvases.
 import type { Locator, Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";

@@ -1,7 +1,7 @@
-// The data set manifest (issue 3, item 2): what the catalogue ships, where each volume came from, and the defaults
-// a data set opens with. One entry per file in datasets/catalogue/<id>.json; the API serves them validated by
-// these schemas. Defaults are RenderParams fields, so `datasetRenderParams` turns an entry into a complete,
-// valid RenderParams without conversion.
+// The data set manifest (ARCHITECTURE.md, "Volume data and the data set catalogue"): what the catalogue ships, where
+// each volume came from, and the defaults a data set opens with. One entry per file in datasets/catalogue/<id>.json;
+// the API serves them validated by these schemas. Defaults are RenderParams fields, so `datasetRenderParams` turns an
+// entry into a complete, valid RenderParams without conversion.
 import { z } from "zod";
 import {
   LightingSchema,
@@ -81,40 +81,41 @@ export const PaperRelationSchema = z.object({
   note: z.string().min(1).max(500),
 });
 
-export const DatasetEntrySchema = z
-  .object({
-    id: DatasetIdSchema,
-    title: z.string().min(1).max(80),
-    domain: z.enum(["medical", "scientific"]),
-    /** The paper splits its data sets into a study set and a quiz set of data students have not explored. */
-    set: z.enum(["study", "quiz"]),
-    /** Samples along x, y, z (all variables share the grid). */
-    dims: count3,
-    /** Distance between samples along x, y, z, in `spacingUnit`. */
-    spacing: positive3,
-    spacingUnit: z.enum(["mm", "voxel", "unit"]),
-    /** Our own words, for students. */
-    description: z.string().min(1).max(1500),
-    variables: z.array(DatasetVariableSchema).min(1),
-    defaultVariable: DatasetIdSchema,
-    credit: DatasetCreditSchema,
-    /** Null for data sets that are not in the paper. */
-    paper: PaperRelationSchema.nullable(),
-    /** Notes a teacher should know (lossy copy, rescaled values). */
-    notes: z.array(z.string().min(1).max(400)).default([]),
-    defaults: DatasetDefaultsSchema,
-  })
-  .superRefine((entry, ctx) => {
-    const ids = entry.variables.map((v) => v.id);
-    if (new Set(ids).size !== ids.length)
-      ctx.addIssue({ code: "custom", path: ["variables"], message: "variable ids must be unique" });
-    if (!ids.includes(entry.defaultVariable))
-      ctx.addIssue({ code: "custom", path: ["defaultVariable"], message: `must be one of ${ids.join(", ")}` });
-    for (const [i, v] of entry.variables.entries()) {
-      if (!(v.range[1] >= v.range[0]))
-        ctx.addIssue({ code: "custom", path: ["variables", i, "range"], message: "min must not exceed max" });
-    }
-  });
+/** An entry's fields without the checks across them (what api/datasets.ts builds the API's views from). */
+export const DatasetEntryFieldsSchema = z.object({
+  id: DatasetIdSchema,
+  title: z.string().min(1).max(80),
+  domain: z.enum(["medical", "scientific"]),
+  /** The paper splits its data sets into a study set and a quiz set of data students have not explored. */
+  set: z.enum(["study", "quiz"]),
+  /** Samples along x, y, z (all variables share the grid). */
+  dims: count3,
+  /** Distance between samples along x, y, z, in `spacingUnit`. */
+  spacing: positive3,
+  spacingUnit: z.enum(["mm", "voxel", "unit"]),
+  /** Our own words, for students. */
+  description: z.string().min(1).max(1500),
+  variables: z.array(DatasetVariableSchema).min(1),
+  defaultVariable: DatasetIdSchema,
+  credit: DatasetCreditSchema,
+  /** Null for data sets that are not in the paper. */
+  paper: PaperRelationSchema.nullable(),
+  /** Notes a teacher should know (lossy copy, rescaled values). */
+  notes: z.array(z.string().min(1).max(400)).default([]),
+  defaults: DatasetDefaultsSchema,
+});
+
+export const DatasetEntrySchema = DatasetEntryFieldsSchema.superRefine((entry, ctx) => {
+  const ids = entry.variables.map((v) => v.id);
+  if (new Set(ids).size !== ids.length)
+    ctx.addIssue({ code: "custom", path: ["variables"], message: "variable ids must be unique" });
+  if (!ids.includes(entry.defaultVariable))
+    ctx.addIssue({ code: "custom", path: ["defaultVariable"], message: `must be one of ${ids.join(", ")}` });
+  for (const [i, v] of entry.variables.entries()) {
+    if (!(v.range[1] >= v.range[0]))
+      ctx.addIssue({ code: "custom", path: ["variables", i, "range"], message: "min must not exceed max" });
+  }
+});
 
 export const DatasetManifestSchema = z
   .object({

@@ -49,6 +49,7 @@ export type {
   ReleasePolicy,
   ReleaseRequest,
   ReleaseResult,
+  RevealAnswers,
 } from "./api/placement.ts";
 export {
   AccommodationInputSchema,
@@ -61,6 +62,7 @@ export {
   ReleasePolicySchema,
   ReleaseRequestSchema,
   ReleaseResultSchema,
+  RevealAnswersSchema,
 } from "./api/placement.ts";
 export type {
   GradingFailureReason,
@@ -241,6 +243,7 @@ export {
   DATASET_MANIFEST_VERSION,
   DatasetCreditSchema,
   DatasetDefaultsSchema,
+  DatasetEntryFieldsSchema,
   DatasetEntrySchema,
   DatasetIdSchema,
   DatasetManifestSchema,
@@ -251,3 +254,46 @@ export {
   datasetRenderParams,
   datasetVariable,
 } from "./dataset-manifest.ts";
+export type {
+  DatasetBuild,
+  DatasetBuildingError,
+  DatasetBuildProgress,
+  DatasetBuildStatus,
+  DatasetCatalogue,
+  DatasetRepresentative,
+  DatasetSimilarity,
+  DatasetStats,
+  DatasetVariableView,
+  DatasetView,
+} from "./api/datasets.ts";
+export {
+  DatasetBuildingErrorSchema,
+  DatasetBuildProgressSchema,
+  DatasetBuildSchema,
+  DatasetBuildStatusSchema,
+  DatasetCatalogueSchema,
+  DatasetRepresentativeSchema,
+  DatasetSimilaritySchema,
+  DatasetStatsSchema,
+  DatasetVariableViewSchema,
+  DatasetViewSchema,
+} from "./api/datasets.ts";
+export type { RenderImageMode, RenderQuery, RenderRequest } from "./api/render.ts";
+export {
+  RENDER_MAX_PIXELS,
+  RENDER_MAX_SAMPLING_RATE,
+  RENDER_MAX_SIDE,
+  RenderImageModeSchema,
+  RenderQuerySchema,
+  RenderRequestSchema,
+  fitRenderSize,
+  renderPixels,
+} from "./api/render.ts";
+export {
+  DISPLAY_NAME_MAX,
+  hasUnstorableCharacter,
+  replaceUnstorable,
+  storableText,
+  truncateText,
+  UNSTORABLE_MESSAGE,
+} from "./text.ts";

@@ -1,5 +1,5 @@
-// The one place where stored RenderParams of any version become the current version (STYLE.md, "Persisted data
-// carries a schema version and migrates in one place"). Frozen fixtures of every older version live in
+// The one place where stored RenderParams of any version become the current version, as quiz/migrate.ts is for quizzes
+// and answers (ARCHITECTURE.md, "Quizzes, attempts and sessions"). Frozen fixtures of every older version live in
 // fixtures/render-params/ and must keep migrating; render-params-migrate.test.ts replays them.
 import type { z } from "zod";
 import {

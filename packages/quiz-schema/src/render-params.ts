@@ -1,5 +1,5 @@
 // RenderParams: everything a student can set that changes a rendered image, and everything a grader replays to
-// re-render it (issue 4, item 1). The renderer's package README documents the conventions (axes, units, what
+// re-render it. The renderer's package README documents the conventions (axes, units, what
 // scale 1 means). Persisted snapshots carry `schemaVersion`; parse them with `migrateRenderParams`
 // (render-params-migrate.ts), never with the schema directly, so older snapshots keep working.
 import { z } from "zod";

@@ -1,6 +1,7 @@
 // npm run bench -- renderer: frame time at 512x512 in headless Chromium (SwiftShader) for several volumes and
 // sampling rates, shaded and unshaded, beside vtk.js's volume mapper drawing the same volume, transfer function,
-// view and sample distance in the same browser, with the ratio (issue 4, item 8). Benchmarks never gate CI.
+// view and sample distance in the same browser, with the ratio (packages/renderer/README.md, "Benchmark").
+// Benchmarks never gate CI.
 // Writes .cache/bench-results.json beside the table.
 import { spawnSync } from "node:child_process";
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
@@ -17,6 +18,8 @@ import { syntheticVolume } from "../src/synthetic/volumes.ts";
 
 const packageDir = fileURLToPath(new URL("../", import.meta.url));
 const repoRoot = join(packageDir, "../../");
+/** The shipped catalogue: a benchmark of this repository measures this repository's data. */
+const datasetsRoot = join(repoRoot, "datasets");
 const dist = join(packageDir, ".cache", "bench");
 const SIZE = 512;
 const FRAMES = Number(process.env["BENCH_FRAMES"] ?? 3);
@@ -56,7 +59,7 @@ const SCENES: Scene[] = [
   {
     name: "Foot 256³ uint8 (catalogue)",
     catalogueId: "foot",
-    volume: () => loadCatalogueVolume("foot"),
+    volume: () => loadCatalogueVolume(datasetsRoot, "foot"),
     cases: [
       ["catalogue", 1],
       ["catalogue", 2],
@@ -97,7 +100,7 @@ async function paramsFor(scene: Scene, volume: Volume, tf: TfName, samplingRate:
   const base = defaultRenderParams({ dataset: { id: "bench" }, valueRange: volume.range });
   const transferFunction =
     tf === "catalogue"
-      ? datasetRenderParams(await loadCatalogueEntry(scene.catalogueId!)).transferFunction
+      ? datasetRenderParams(await loadCatalogueEntry(datasetsRoot, scene.catalogueId!)).transferFunction
       : TRANSFER[tf];
   const params: RenderParams = {
     ...base,

@@ -1,11 +1,13 @@
 // npm run render -- (--volume FILE | --dataset ID) --params PARAMS.json [--params ...] --mode dvr|ir|both
-//                   --out OUT.png [--width 512 --height 512] [--jitter SEED]
-// Renders in Debian's Chromium on SwiftShader and writes PNG files, one browser for all parameter files (issue 4,
-// item 7). FILE is anything the importers read (raw, NRRD, NIfTI, VTI, MetaImage, legacy VTK); ID a catalogue id or
-// a built-in "synthetic:<kind>[?size=N]". PARAMS.json is RenderParams of any version (migrated). With several
-// parameter files, --out is a folder, or a name containing {name} (the parameter file's name without .json).
+//                   --out OUT.png [--width 512 --height 512] [--jitter SEED] [--datasets DIR]
+// Renders in Debian's Chromium on SwiftShader and writes PNG files, one browser for all parameter files
+// (packages/renderer/README.md, "Headless"). FILE is anything the importers read (raw, NRRD, NIfTI, VTI, MetaImage,
+// legacy VTK); ID a catalogue id or a built-in "synthetic:<kind>[?size=N]", catalogue ids looked up in --datasets
+// (default "datasets" in the working directory, which `npm run` makes the repository root). PARAMS.json is
+// RenderParams of any version (migrated). With several parameter files, --out is a folder, or a name containing
+// {name} (the parameter file's name without .json).
 import { mkdirSync, readFileSync, statSync, writeFileSync } from "node:fs";
-import { basename, dirname, join } from "node:path";
+import { basename, dirname, join, resolve } from "node:path";
 import { parseArgs } from "node:util";
 import { RenderParamsMigrationError, migrateRenderParams } from "@volumevisual/quiz-schema";
 import type { Volume } from "@volumevisual/volume";
@@ -15,7 +17,8 @@ import { createHeadlessRenderer, type HeadlessMode, type RenderSource } from "..
 import { loadCatalogueVolume } from "../src/headless/catalogue.ts";
 
 const USAGE = `usage: npm run render -- (--volume FILE | --dataset ID) --params PARAMS.json [--params ...]
-                         --mode dvr|ir|both --out OUT.png [--width 512 --height 512] [--jitter SEED]`;
+                         --mode dvr|ir|both --out OUT.png [--width 512 --height 512] [--jitter SEED]
+                         [--datasets DIR]`;
 
 class UsageError extends Error {}
 
@@ -35,6 +38,7 @@ async function main(argv: string[]): Promise<void> {
       width: { type: "string", default: "512" },
       height: { type: "string", default: "512" },
       jitter: { type: "string" },
+      datasets: { type: "string", default: "datasets" },
       help: { type: "boolean", short: "h" },
     },
     strict: true,
@@ -68,8 +72,9 @@ async function main(argv: string[]): Promise<void> {
       `  ${volume.dims.join(" x ")} ${volume.type}, spacing ${volume.spacing.join(" x ")}, values ${volume.range.join(" to ")} (${Date.now() - started} ms)\n`,
     );
   }
+  const catalogueRoot = resolve(values.datasets);
   const datasetVolume = async (id: string, variable?: string): Promise<Volume> =>
-    syntheticFromId(id) ?? (await loadCatalogueVolume(id, variable));
+    syntheticFromId(id) ?? (await loadCatalogueVolume(catalogueRoot, id, variable));
 
   const outputs = outputNames(paramFiles, out);
   const renderer = await createHeadlessRenderer({

@@ -59,6 +59,15 @@ export type { IsoMesh } from "./core/iso-mesh.ts";
 // Image comparison.
 export type { ImageComparison, RgbaImage, SsimMap, SsimWindow } from "./image/ssim.ts";
 export { SSIM_WINDOW, compareImages, ssimChannel, ssimMap } from "./image/ssim.ts";
+export type { CoverageOptions, CoveredComparison, CoveredSsim, Rgb } from "./image/coverage.ts";
+export {
+  DEFAULT_COVERAGE_THRESHOLD,
+  compareCovered,
+  coverageMask,
+  coveredSsim,
+  maskFraction,
+  unionMask,
+} from "./image/coverage.ts";
 
 // Volumes made in code.
 export type { SyntheticKind, SyntheticOptions } from "./synthetic/volumes.ts";

@@ -16,6 +16,7 @@ import type { DatasetEntry, DatasetVariable } from "@volumevisual/quiz-schema";
 import type { AppContext } from "../context.ts";
 import { repoRoot } from "../db/migrations.ts";
 import { BuildCoordinator, type BuildCoordinatorOptions } from "./builder.ts";
+import { catalogueRoot } from "./catalogue-root.ts";
 
 export interface DatasetService {
   catalogue(): Promise<Catalogue>;
@@ -30,10 +31,7 @@ export function createDatasetService(
   over: Partial<Pick<BuildCoordinatorOptions, "command">> = {},
 ): DatasetService {
   const dataDir = resolve(repoRoot, ctx.config.DATA_DIR);
-  const paths = cataloguePaths({
-    ...(ctx.config.DATASETS_ROOT ? { root: resolve(repoRoot, ctx.config.DATASETS_ROOT) } : {}),
-    cache: resolve(dataDir, "datasets"),
-  });
+  const paths = cataloguePaths({ root: catalogueRoot(ctx.config.DATASETS_ROOT), cache: resolve(dataDir, "datasets") });
   let loading: Promise<Catalogue> | null = null;
   let builder: Promise<BuildCoordinator> | null = null;
   const catalogue = () => {

@@ -1,6 +1,14 @@
 // The JSON the data set routes answer with: manifest entries as they are, plus for each variable the URLs of its
-// files and the state of its build (with the representative isosurfaces once built).
-import { datasetDefaults, type DatasetEntry, type DatasetVariable } from "@volumevisual/quiz-schema";
+// files and the state of its build (with the representative isosurfaces once built). Typed by the shared schemas
+// (quiz-schema api/datasets.ts) that the routes serialize through and the web app parses with.
+import {
+  datasetDefaults,
+  type DatasetBuild,
+  type DatasetEntry,
+  type DatasetVariable,
+  type DatasetVariableView,
+  type DatasetView,
+} from "@volumevisual/quiz-schema";
 import type { BuildRecord } from "@volumevisual/datasets";
 import type { JobStatus } from "./builder.ts";
 
@@ -14,7 +22,12 @@ export function volumeFileName(entry: DatasetEntry, variable: DatasetVariable): 
   return `${entry.id}${entry.variables.length > 1 ? `-${variable.id}` : ""}.${ext}`;
 }
 
-export function buildView(record: BuildRecord | null, job: JobStatus | undefined, id: string, variable: string) {
+export function buildView(
+  record: BuildRecord | null,
+  job: JobStatus | undefined,
+  id: string,
+  variable: string,
+): DatasetBuild {
   if (record) {
     return {
       state: "built" as const,
@@ -25,7 +38,6 @@ export function buildView(record: BuildRecord | null, job: JobStatus | undefined
         rank: r.rank,
         vertices: r.vertices,
         triangles: r.triangles,
-        /** Transfer size (gzip); a client may prefer marching cubes on the volume it has for very large meshes. */
         bytes: record.files[r.file]?.bytes ?? 0,
         url: `${variableUrl(id, variable)}/meshes/${index}`,
       })),
@@ -45,7 +57,7 @@ export function variableView(
   v: DatasetVariable,
   record: BuildRecord | null,
   job: JobStatus | undefined,
-) {
+): DatasetVariableView {
   const base = variableUrl(entry.id, v.id);
   return {
     id: v.id,
@@ -67,7 +79,7 @@ export function variableView(
   };
 }
 
-export function datasetView(entry: DatasetEntry, variables: ReturnType<typeof variableView>[]) {
+export function datasetView(entry: DatasetEntry, variables: DatasetVariableView[]): DatasetView {
   const { variables: _shipped, ...rest } = entry;
   return { ...rest, url: datasetUrl(entry.id), variables };
 }

@@ -27,5 +27,5 @@ export function gradingGroup(q: ParameterTask): string {
   return d.variable ? `${d.id}/${d.variable}` : d.id;
 }
 
-export const SUBMIT_PRIORITY = 0;
+/** Submitted attempts' jobs have the column's default, 0. */
 export const REGRADE_PRIORITY = 1;

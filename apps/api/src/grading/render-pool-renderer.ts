@@ -1,9 +1,8 @@
 // The grader's renderer: a headless render pool (one long-lived Chromium with one page, reused across jobs; the
 // page keeps the last volume uploaded, so a batch on one data set uploads it once), rendering without jitter.
-import { resolve } from "node:path";
 import type { RenderMode } from "@volumevisual/quiz-schema";
 import { createRenderPool, loadCatalogueVolume, type RenderPool } from "@volumevisual/renderer/headless";
-import { repoRoot } from "../db/migrations.ts";
+import { catalogueRoot } from "../datasets/catalogue-root.ts";
 import type { GradingRenderer } from "./grade-answer.ts";
 
 export interface PoolRenderer extends GradingRenderer {
@@ -16,7 +15,7 @@ export function createGradingRenderer(options: {
   timeoutMs: number;
   datasetsRoot?: string | undefined;
 }): PoolRenderer {
-  const root = options.datasetsRoot ? resolve(repoRoot, options.datasetsRoot) : undefined;
+  const root = catalogueRoot(options.datasetsRoot);
   const pool = createRenderPool({
     pages: 1,
     maxQueue: 4,
@@ -25,7 +24,7 @@ export function createGradingRenderer(options: {
     width: options.size,
     height: options.size,
     timeoutMs: options.timeoutMs,
-    resolveDataset: (id, variable) => loadCatalogueVolume(id, variable, root),
+    resolveDataset: (id, variable) => loadCatalogueVolume(root, id, variable),
   });
   return {
     pool,

@@ -2,19 +2,18 @@
 // the windows that see the object. A rendering is mostly background, and SSIM over the whole panel rewards an
 // empty image for the background it gets right. similarity.test.ts holds this to scikit-image's SSIM maps on the
 // PNGs in fixtures/ssim/ (scripts/ssim-reference.py computes the expected values independently).
-import { SSIM_WINDOW, ssimMap, type RgbaImage } from "@volumevisual/renderer/core";
+import {
+  coverageMask,
+  coveredSsim,
+  maskFraction,
+  unionMask,
+  type CoverageOptions,
+  type RgbaImage,
+} from "@volumevisual/renderer/core";
 
-export type Rgb = readonly [number, number, number];
-
-/** Levels (of 255) by which a pixel must differ from the background in some channel to cover it. */
-export const DEFAULT_COVERAGE_THRESHOLD = 8;
-
-export interface CoverageOptions {
-  /** The question's background color, 8-bit levels. */
-  background: Rgb;
-  /** A pixel covers the background when some channel differs from it by more than this (default 8 levels). */
-  threshold?: number;
-}
+// What covers the background is decided where the renderer's image tests decide it (packages/renderer/src/image/
+// coverage.ts), so a grade and an image test count the same pixels.
+export { DEFAULT_COVERAGE_THRESHOLD, coverageMask, type CoverageOptions, type Rgb } from "@volumevisual/renderer/core";
 
 export interface ImageSimilarityResult {
   /**
@@ -31,83 +30,24 @@ export interface ImageSimilarityResult {
   referenceCovered: number;
 }
 
-/** 1 where a pixel covers the background, row-major. */
-export function coverageMask(
-  image: RgbaImage,
-  { background, threshold = DEFAULT_COVERAGE_THRESHOLD }: CoverageOptions,
-): Uint8Array {
-  const n = image.width * image.height;
-  const mask = new Uint8Array(n);
-  for (let i = 0; i < n; i++) {
-    for (let c = 0; c < 3; c++) {
-      if (Math.abs(image.pixels[i * 4 + c]! - background[c]!) > threshold) {
-        mask[i] = 1;
-        break;
-      }
-    }
-  }
-  return mask;
-}
-
-function fraction(mask: Uint8Array): number {
-  let sum = 0;
-  for (const v of mask) sum += v;
-  return sum / mask.length;
-}
-
 export function imageSimilarity(
   student: RgbaImage,
   reference: RgbaImage,
   options: CoverageOptions,
 ): ImageSimilarityResult {
-  const maps = ([0, 1, 2] as const).map((c) => ssimMap(student, reference, c).values);
-  const { width: w, height: h } = reference;
-  const side = 2 * SSIM_WINDOW.radius + 1;
-  const mw = w - side + 1;
-  const mh = h - side + 1;
   const studentMask = coverageMask(student, options);
   const referenceMask = coverageMask(reference, options);
-
-  // A window counts when any pixel of its footprint is covered in either image: its SSIM depends on every one of
-  // them, so a window is left out only when it sees background alone in both images, where SSIM says nothing
-  // about the object. This is generous at the silhouette, where a missing or extra edge shows. Footprint sums
-  // come from a summed-area table of the union.
-  const sat = new Int32Array((w + 1) * (h + 1));
-  for (let y = 0; y < h; y++) {
-    let row = 0;
-    for (let x = 0; x < w; x++) {
-      row += studentMask[y * w + x]! | referenceMask[y * w + x]!;
-      sat[(y + 1) * (w + 1) + x + 1] = sat[y * (w + 1) + x + 1]! + row;
-    }
-  }
-  const at = (x: number, y: number) => sat[y * (w + 1) + x]!;
-  let all = 0;
-  let counted = 0;
-  let sum = 0;
-  for (let y = 0; y < mh; y++) {
-    for (let x = 0; x < mw; x++) {
-      const i = y * mw + x;
-      const s = (maps[0]![i]! + maps[1]![i]! + maps[2]![i]!) / 3;
-      all += s;
-      if (at(x + side, y + side) - at(x, y + side) - at(x + side, y) + at(x, y) > 0) {
-        counted++;
-        sum += s;
-      }
-    }
-  }
-
-  const studentCovered = fraction(studentMask);
-  const referenceCovered = fraction(referenceMask);
+  // A window counts when any pixel of its footprint is covered in either image (coveredSsim): it is left out only
+  // when it sees background alone in both images, where SSIM says nothing about the object.
+  const { ssim, plainSsim, windows } = coveredSsim(student, reference, unionMask(studentMask, referenceMask));
+  const studentCovered = maskFraction(studentMask);
+  const referenceCovered = maskFraction(referenceMask);
   // Only one image covering anything scores 0 outright: SSIM's luminance term saturates near white and its
   // structure term stays high where the other image has little contrast, so by its windows alone an empty image
   // scores 0.89 against a flat light-gray disc on white.
   const score =
-    studentCovered === 0 && referenceCovered === 0
-      ? 1
-      : studentCovered === 0 || referenceCovered === 0
-        ? 0
-        : sum / counted;
-  return { score, plainSsim: all / (mw * mh), coverage: counted / (mw * mh), studentCovered, referenceCovered };
+    studentCovered === 0 && referenceCovered === 0 ? 1 : studentCovered === 0 || referenceCovered === 0 ? 0 : ssim;
+  return { score, plainSsim, coverage: windows, studentCovered, referenceCovered };
 }
 
 /**

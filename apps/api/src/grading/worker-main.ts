@@ -4,7 +4,7 @@
 import { randomBytes } from "node:crypto";
 import { hostname } from "node:os";
 import { exitWithMessage, loadConfigOrExit } from "../config.ts";
-import { closeDb, createDb } from "../db/client.ts";
+import { closeDb, createDb, dbOptionsOf } from "../db/client.ts";
 import { assertReachable } from "../db/connect.ts";
 import { applyMigrations, pendingMigrationsAt } from "../db/migrations.ts";
 import { createLogger } from "../logger.ts";
@@ -30,7 +30,7 @@ try {
   exitWithMessage(err instanceof Error ? err.message : String(err));
 }
 
-const db = createDb(url, 4);
+const db = createDb(url, dbOptionsOf(config, log, 4));
 const renderer = createGradingRenderer({
   size: config.GRADER_RENDER_SIZE,
   timeoutMs: config.GRADER_RENDER_TIMEOUT_SECONDS * 1000,
@@ -48,12 +48,17 @@ const worker = startGradingWorker({
   retry: { baseMs: config.GRADER_RETRY_MS, maxMs: 10 * 60_000 },
 });
 const registry = await registerWorker(db, workerId, () => worker.tally);
+// The poller's timers do not hold the process open (the API runs the same loop), and between two polls a worker may
+// hold nothing else: no connection after Postgres dropped them all, no browser while idle. Without this the worker
+// would end, silently and with status 0, at the first failover or idle-connection kill.
+const keepAlive = setInterval(() => undefined, 60_000);
 log.info({ size: config.GRADER_RENDER_SIZE, batch: config.GRADER_BATCH }, "grading worker ready");
 
 let stopping = false;
 async function stop(signal: string) {
   if (stopping) return;
   stopping = true;
+  clearInterval(keepAlive);
   log.info({ signal, tally: worker.tally }, "grading worker stopping");
   await worker.stop();
   await registry.stop();

@@ -289,7 +289,9 @@ describe("grading and release", () => {
     expect(after.body.attempt.score).toBe(200);
     expect(after.body.results?.score).toBe(200);
     const byQuestion = new Map(after.body.results?.questions.map((q) => [q.questionId, q]));
-    expect(byQuestion.get("q2")).toMatchObject({ points: 100, maxPoints: 100, correctOptionIds: ["c"] });
+    expect(byQuestion.get("q2")).toMatchObject({ points: 100, maxPoints: 100 });
+    // Fay has an attempt left, so the key stays hidden (quiz/reveal.int.test.ts shows when it appears).
+    expect(byQuestion.get("q2")).not.toHaveProperty("correctOptionIds");
     expect(byQuestion.get("q11")).toMatchObject({ points: 90, feedback: "Good." });
     expect(byQuestion.get("q18")?.criteria[0]).toMatchObject({
       id: "cutting",

@@ -1,7 +1,7 @@
 // The shipped quiz (quizzes/volumevisual-paper.yaml): valid, faithful to the paper's question types, with choice
 // answers that an independent computation confirms, data sets that the catalogue ships, rubrics that its own
 // reference parameters satisfy and its starting parameters do not, and nothing secret in what students get.
-import { existsSync, readdirSync, readFileSync } from "node:fs";
+import { readdirSync, readFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import {
   DatasetEntrySchema,
@@ -116,18 +116,21 @@ describe("the paper's quiz", () => {
   });
 });
 
-// The data set catalogue (issue 3) is one JSON entry per data set in datasets/catalogue/. Until it exists this
-// check is skipped; from then on every data set the quiz uses must be in it, with the variable and value ranges
-// the quiz assumes.
+// The data set catalogue is one JSON entry per data set in datasets/catalogue/ (ARCHITECTURE.md, "Volume data and
+// the data set catalogue"). Every data set the quiz uses must be in it, with the variable and value ranges the quiz
+// assumes; a missing or empty catalogue fails here rather than skipping the check.
 const catalogueDir = fileURLToPath(new URL("../../../../datasets/catalogue/", import.meta.url));
-const catalogue = existsSync(catalogueDir)
-  ? readdirSync(catalogueDir)
-      .filter((f) => f.endsWith(".json"))
-      .map((f) => DatasetEntrySchema.parse(JSON.parse(readFileSync(`${catalogueDir}${f}`, "utf8"))))
-  : [];
+const catalogue = readdirSync(catalogueDir)
+  .filter((f) => f.endsWith(".json"))
+  .map((f) => DatasetEntrySchema.parse(JSON.parse(readFileSync(`${catalogueDir}${f}`, "utf8"))));
 
-describe.skipIf(catalogue.length === 0)("the quiz's data sets, against datasets/catalogue", () => {
+describe("the quiz's data sets, against datasets/catalogue", () => {
   const entries = new Map(catalogue.map((e) => [e.id, e]));
+
+  it("reads a catalogue that ships data sets", () => {
+    expect(catalogue.length).toBeGreaterThan(0);
+  });
+
   const refs = quiz.questions.flatMap((x) => renderParamsOf(x).map((p) => [x.id, p.dataset, p] as const));
 
   it.each(refs.map(([id, d, p]) => [`${id} ${d.id}${d.variable ? `/${d.variable}` : ""}`, d, p] as const))(

@@ -1,17 +1,47 @@
-// What a student sees after release: the score and feedback per question, and, when the quiz reveals answers,
-// the correct options and explanations, and the grader's images of parameter answers. Never called for an attempt
-// that is not released.
+// What a student sees after release: the score and feedback per question, the grader's images of parameter answers,
+// and, once the placement reveals the answer key to this student (quiz/reveal.ts), the correct options and
+// explanations. Never called for an attempt that is not released.
 import type { AttemptResults, Quiz } from "@volumevisual/quiz-schema";
 import type { Db } from "../db/client.ts";
 import type { AttemptRow } from "./access.ts";
+import { currentQuizVersionId, quizVersion } from "./quiz-store.ts";
+import { answersRevealed } from "./reveal.ts";
 import { imagesView, parseCriteria } from "./score-views.ts";
+import { effectiveSettings, parseOverrides } from "./settings.ts";
 
-export async function releasedResults(db: Db, attempt: AttemptRow, quiz: Quiz): Promise<AttemptResults> {
+/** Whether the attempt's student may see the answer key now (the placement's settings, their attempts). */
+export async function keyRevealedTo(db: Db, attempt: Pick<AttemptRow, "resourceLinkId" | "userId">): Promise<boolean> {
+  const placement = await db.resourceLink.findUniqueOrThrow({
+    where: { id: attempt.resourceLinkId },
+    select: { quizId: true, settings: true },
+  });
+  if (!placement.quizId) return false;
+  // The settings students see on the placement (quiz/attempts.ts placementSettings): the current quiz version's.
+  const { quiz } = await quizVersion(db, await currentQuizVersionId(db, placement.quizId));
+  const settings = effectiveSettings(quiz.settings, parseOverrides(placement.settings));
+  const [attempts, accommodation] = await Promise.all([
+    db.attempt.findMany({
+      where: { resourceLinkId: attempt.resourceLinkId, userId: attempt.userId },
+      select: { status: true },
+    }),
+    db.accommodation.findUnique({
+      where: { resourceLinkId_userId: { resourceLinkId: attempt.resourceLinkId, userId: attempt.userId } },
+      select: { extraAttempts: true },
+    }),
+  ]);
+  return answersRevealed(settings, { attempts, extraAttempts: accommodation?.extraAttempts ?? 0 }, new Date());
+}
+
+export async function releasedResults(
+  db: Db,
+  attempt: AttemptRow,
+  quiz: Quiz,
+  reveal: boolean,
+): Promise<AttemptResults> {
   if (!attempt.releasedAt) throw new Error("releasedResults called for an unreleased attempt");
   const scores = new Map(
     (await db.questionScore.findMany({ where: { attemptId: attempt.id } })).map((s) => [s.questionId, s]),
   );
-  const reveal = quiz.settings.revealAnswersAfterRelease;
   return {
     score: attempt.score ?? 0,
     maxScore: attempt.maxScore,

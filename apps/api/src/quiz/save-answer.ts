@@ -3,9 +3,13 @@
 // and upserts the answer only if the incoming version is higher than the stored one. So a stale save never
 // overwrites a newer one, a save racing a submit either lands before it or is refused, and an acknowledged save
 // is committed (synchronous_commit) before the reply leaves. A retry of the same save is answered as a success.
+// The share lock waits at most the save's lock timeout (DB_SAVE_LOCK_TIMEOUT_MS) behind a transaction that holds the
+// attempt: set_config(..., true) sets lock_timeout for this statement's own transaction, and the filter that calls it
+// runs before the row is locked. Past it, Postgres cancels the statement and the client gets 503 with Retry-After
+// (db/unavailable.ts) instead of a request that hangs.
 import { answerProblem, type SaveAnswerRequest, type SavedAnswer } from "@volumevisual/quiz-schema";
 import type { Auth } from "../auth/session.ts";
-import { sql, type Db } from "../db/client.ts";
+import { saveLockTimeoutMs, sql, type Db } from "../db/client.ts";
 import { badRequest, conflict, notFound } from "../http/errors.ts";
 import { quizVersion } from "./quiz-store.ts";
 import { DEADLINE_GRACE_SECONDS } from "./settings.ts";
@@ -60,6 +64,7 @@ export async function saveAnswer(
        SELECT id FROM "Attempt"
        WHERE id = $1::uuid AND status = 'in_progress'
          AND ("deadlineAt" IS NULL OR "deadlineAt" + make_interval(secs => $5) > now())
+         AND set_config('lock_timeout', $6, true) IS NOT NULL
        FOR SHARE
      ), saved AS (
        INSERT INTO "Answer" ("attemptId", "questionId", version, value, "savedAt")
@@ -72,7 +77,7 @@ export async function saveAnswer(
      )
      SELECT (SELECT count(*) FROM open)::int AS open, saved.version, saved."savedAt"
      FROM (SELECT 1) AS one LEFT JOIN saved ON true`,
-    [attemptId, questionId, save.version, json, DEADLINE_GRACE_SECONDS],
+    [attemptId, questionId, save.version, json, DEADLINE_GRACE_SECONDS, `${saveLockTimeoutMs(db)}ms`],
   );
   const row = rows[0];
   if (row && row.version !== null && row.savedAt)

@@ -12,6 +12,7 @@ describe("effective settings", () => {
       timeLimitMinutes: 60,
       dueAt: null,
       releasePolicy: "hold",
+      revealAnswers: "after_due_date",
     });
     expect(
       effectiveSettings(quiz, { attemptsAllowed: null, timeLimitMinutes: 45, dueAt: "2030-03-01T12:30:00+02:00" }),
@@ -20,9 +21,17 @@ describe("effective settings", () => {
       timeLimitMinutes: 45,
       dueAt: "2030-03-01T10:30:00.000Z",
       releasePolicy: "hold",
+      revealAnswers: "after_due_date",
     });
     expect(effectiveSettings(quiz, { timeLimitMinutes: null }).timeLimitMinutes).toBeNull();
     expect(effectiveSettings(quiz, { releasePolicy: "auto" }).releasePolicy).toBe("auto");
+  });
+
+  it("reveals answers after the due date unless the placement says otherwise, never where the quiz says so", () => {
+    expect(effectiveSettings(quiz, { revealAnswers: "after_last_attempt" }).revealAnswers).toBe("after_last_attempt");
+    const secret = QuizSettingsSchema.parse({ revealAnswersAfterRelease: false });
+    expect(effectiveSettings(secret, {}).revealAnswers).toBe("never");
+    expect(effectiveSettings(secret, { revealAnswers: "after_last_attempt" }).revealAnswers).toBe("never");
   });
 });
 
@@ -37,7 +46,13 @@ describe("deadlines", () => {
     [null, "2030-03-01T12:00:00Z", 30, "2030-03-01T12:00:00Z"], // no limit: the due date alone
     [null, null, 30, null], // neither: never
   ])("limit %s, due %s, extra %s -> %s", (limit, due, extra, expected) => {
-    const settings = { attemptsAllowed: 1, timeLimitMinutes: limit, dueAt: due, releasePolicy: "hold" as const };
+    const settings = {
+      attemptsAllowed: 1,
+      timeLimitMinutes: limit,
+      dueAt: due,
+      releasePolicy: "hold" as const,
+      revealAnswers: "after_due_date" as const,
+    };
     expect(computeDeadline(start, settings, extra)).toEqual(at(expected));
   });
 });

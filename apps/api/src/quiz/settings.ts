@@ -1,7 +1,7 @@
 // Placement settings and deadlines. The effective settings are the quiz's own, overridden per placement by the
 // instructor. An attempt's deadline is its start + time limit + the student's extra time, capped by the due
 // date, and it is recomputed whenever the settings or an accommodation change, so changes reach attempts
-// already running (issue 6, item 6). The server enforces it; the player's timer only shows it.
+// already running. The server enforces it; the player's timer only shows it.
 import {
   PlacementOverridesSchema,
   type EffectiveSettings,
@@ -28,6 +28,8 @@ export function effectiveSettings(quiz: QuizSettings, overrides: PlacementOverri
     dueAt: normalizeInstant(overrides.dueAt !== undefined ? overrides.dueAt : quiz.dueAt),
     // Scores wait for staff unless the instructor lets the grader's scores out as soon as an attempt is graded.
     releasePolicy: overrides.releasePolicy ?? "hold",
+    // A quiz that says it never reveals its answers keeps them, whatever a placement says (quiz/reveal.ts).
+    revealAnswers: quiz.revealAnswersAfterRelease ? (overrides.revealAnswers ?? "after_due_date") : "never",
   };
 }
 

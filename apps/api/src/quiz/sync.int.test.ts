@@ -5,7 +5,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { AttemptView } from "@volumevisual/quiz-schema";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { TEST_ISSUER } from "../testing/course.ts";
+import { TEST_REGISTRATION } from "../testing/course.ts";
 import { sessionFor } from "../testing/clients.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
 import { syncQuizzes } from "./sync.ts";
@@ -45,9 +45,10 @@ describe("syncing quiz files", () => {
     expect((await syncQuizzes(db, dir)).synced[0]?.changed).toBe(false);
     expect(await db.quizVersion.count({ where: { quizId: id } })).toBe(1);
 
-    const course = { issuer: TEST_ISSUER, deploymentId: "test", contextId: `sync-${Date.now()}`, title: "Sync" };
+    const course = { deploymentId: "test", contextId: `sync-${Date.now()}`, title: "Sync" };
     const student = await sessionFor(server, {
-      user: { issuer: TEST_ISSUER, subject: `sync-student-${Date.now()}`, displayName: "Sam" },
+      registration: TEST_REGISTRATION,
+      user: { subject: `sync-student-${Date.now()}`, displayName: "Sam" },
       course,
       role: "student",
     });

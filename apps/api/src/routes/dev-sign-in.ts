@@ -1,4 +1,4 @@
-// The development sign-in (issue 6, item 5): pick a name and a role in the demo course. On for `npm start`, off in
+// The development sign-in: pick a name and a role in the demo course. On for `npm start`, off in
 // production unless DEV_SIGNIN=on (config.devSignIn); when off, these routes answer 404 as if they did not exist.
 import {
   DevSignInInfoSchema,

@@ -6,6 +6,7 @@ import type { Db } from "../db/client.ts";
 import { consumeAdminToken, createAdminToken, endAdminSession, isAdmin, startAdminSession } from "../lti/admin-auth.ts";
 import { listToolKeys, rotateToolKey } from "../lti/keys.ts";
 import { sendAdminPage, sendAdminSignIn, type DeliveryHealth } from "../lti/pages/admin-page.ts";
+import { NO_FRAME } from "../lti/frame-ancestors.ts";
 import { forgetPlatformKeys } from "../lti/platform-jwks.ts";
 import {
   addDeployment,
@@ -54,6 +55,11 @@ export async function deliveryHealth(db: Db): Promise<DeliveryHealth> {
 
 export function ltiAdminRoutes(ctx: AppContext): Router {
   const router = Router();
+  // Nothing frames the administrator's pages: every button on them changes the installation.
+  router.use("/admin", (_req, res, next) => {
+    res.locals["frameAncestors"] = NO_FRAME;
+    next();
+  });
   const form = express.urlencoded({ extended: false, limit: "32kb" });
   const db = () => ctx.db();
 
@@ -148,7 +154,12 @@ export function ltiAdminRoutes(ctx: AppContext): Router {
     if (!(await admin(req, res))) return;
     const id = str((req.body as Record<string, unknown>)["deploymentId"]);
     if (!id) return show(req, res, { error: "Give a deployment id." });
-    await addDeployment(db(), String(req.params["id"]), id);
+    try {
+      await addDeployment(db(), String(req.params["id"]), id);
+    } catch (err) {
+      if (err instanceof PlatformError) return show(req, res, { error: `Not added: ${err.message}.` });
+      throw err;
+    }
     back(res, `Deployment ${id} added.`);
   });
   router.post("/admin/platforms/:id/deployments/delete", form, async (req, res) => {

@@ -1,4 +1,4 @@
-// The LTI parts of /api: grade deliveries of a placement (for its settings page and the grading dashboard) and the
+// The LTI parts of /api: grade deliveries of a placement (what the LMS has been sent, and what failed) and the
 // course roster from the LMS (NRPS). Declared with defineRoute, so they are in the OpenAPI document and the
 // authorization matrix.
 import { Router } from "express";

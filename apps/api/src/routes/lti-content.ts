@@ -6,6 +6,7 @@ import type { AppContext } from "../context.ts";
 import { retryOnUniqueViolation } from "../db/retry.ts";
 import { LaunchError } from "../lti/claims.ts";
 import { datasetChoices, findContent, quizChoices } from "../lti/content.ts";
+import { lmsFrameAncestors } from "../lti/frame-ancestors.ts";
 import {
   contentItems,
   deepLinkingResponse,
@@ -72,6 +73,11 @@ export function ltiContentRoutes(ctx: AppContext): Router {
     }
   };
 
+  // The pickers change the course (they add activities), so only the LMSs may frame them.
+  router.use(["/deep-link", "/link-setup"], async (_req, res, next) => {
+    res.locals["frameAncestors"] = await lmsFrameAncestors(ctx.db());
+    next();
+  });
   router.get(
     "/deep-link",
     guard(async (req, res) => showDeepLinkPicker(res, str(req.query["t"]))),

@@ -6,6 +6,7 @@ import express, { Router, type Request, type Response } from "express";
 import { isHttps, setSessionCookie } from "../auth/cookies.ts";
 import type { AppContext } from "../context.ts";
 import { LaunchError } from "../lti/claims.ts";
+import { ANY_FRAME } from "../lti/frame-ancestors.ts";
 import { publicJwks } from "../lti/keys.ts";
 import { completeLaunch, loginFor, type LoginRecord } from "../lti/launch.ts";
 import {
@@ -55,6 +56,12 @@ const withHandoff = (target: string, token: string) => `${target}#vv_session=${t
 export function ltiRoutes(ctx: AppContext): Router {
   const router = Router();
   const form = express.urlencoded({ extended: false, limit: "256kb" });
+  // The login and launch pages only relay, and must work in a frame of an LMS page not seen before; the routes
+  // mounted below narrow it (lti/frame-ancestors.ts).
+  router.use((_req, res, next) => {
+    res.locals["frameAncestors"] = ANY_FRAME;
+    next();
+  });
 
   const refuse = (req: Request, res: Response, err: LaunchError, newWindowUrl?: string) => {
     ctx.log.warn({ code: err.code, path: req.path, reason: err.message }, "LTI launch refused");

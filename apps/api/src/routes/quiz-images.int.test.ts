@@ -1,5 +1,5 @@
-// Reference images and figures against a real server, a real attempt and Debian's Chromium (issue 6, item 7:
-// "every shipped question ... its reference image renders"). Each image of the shipped paper quiz is rendered
+// Reference images and figures against a real server, a real attempt and Debian's Chromium: every shipped
+// question's reference image renders. Each image of the shipped paper quiz is rendered
 // once at the smallest size, checked to be a PNG that shows something besides the background, served again from
 // the disk cache and answered 304 for its ETag; and only the attempt's student and the course's staff get it.
 import { existsSync, mkdtempSync, rmSync } from "node:fs";
@@ -13,7 +13,6 @@ import { anonymous, type Client } from "../testing/clients.ts";
 import { testCourse } from "../testing/course.ts";
 import { decodePng, fractionNot } from "../testing/png.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
-import { sharedRenderPool } from "./render.ts";
 
 let server: TestServer;
 let dataDir: string;
@@ -34,7 +33,6 @@ beforeAll(async () => {
   attempt = (await student.call<AttemptView>("POST", `/api/placements/${course.placementId}/attempts`)).body;
 });
 afterAll(async () => {
-  await sharedRenderPool().close();
   await server?.close();
   rmSync(dataDir, { recursive: true, force: true });
 });

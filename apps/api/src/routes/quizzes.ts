@@ -1,4 +1,5 @@
-// The installed quizzes (from quizzes/*.yaml), for instructors choosing what to place (LTI deep linking, issue 7).
+// The installed quizzes (from quizzes/*.yaml), for instructors choosing what to place (LTI deep linking,
+// lti/deep-linking.ts).
 import { Router } from "express";
 import type { AppContext } from "../context.ts";
 import { defineRoute } from "../http/api-route.ts";

@@ -1,4 +1,4 @@
-// Who am I, and sign out. Sign-in itself is the LTI launch (issue 7) or, in development, routes/dev-sign-in.ts.
+// Who am I, and sign out. Sign-in itself is the LTI launch (lti/launch.ts) or, in development, routes/dev-sign-in.ts.
 import { SessionInfoSchema, type SessionInfo } from "@volumevisual/quiz-schema";
 import { Router } from "express";
 import { clearSessionCookie, isHttps } from "../auth/cookies.ts";

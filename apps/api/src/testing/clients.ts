@@ -31,8 +31,14 @@ function client(server: TestServer, cookie: string | null, who: Omit<Client, "ca
         headers,
         ...(body !== undefined && { body: JSON.stringify(body) }),
       });
+      // Binary replies (PNG, volume files) are kept as text: callers of those look at the status and headers.
+      const json = /json/.test(res.headers.get("content-type") ?? "");
       const text = await res.text();
-      return { status: res.status, body: (text ? JSON.parse(text) : undefined) as T, headers: res.headers };
+      return {
+        status: res.status,
+        body: (text && json ? JSON.parse(text) : text || undefined) as T,
+        headers: res.headers,
+      };
     },
   };
 }

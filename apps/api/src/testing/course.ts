@@ -6,6 +6,8 @@ import { sessionFor, type Client } from "./clients.ts";
 import type { TestServer } from "./test-server.ts";
 
 export const TEST_ISSUER = "https://lms.test.example";
+/** Sessions made directly by tests, as a launch through one registration of TEST_ISSUER would make them. */
+export const TEST_REGISTRATION = { issuer: TEST_ISSUER, clientId: "test-client" } as const;
 export const PAPER_QUIZ = "volumevisual-paper";
 
 export interface TestCourse {
@@ -18,10 +20,11 @@ export interface TestCourse {
 
 export async function testCourse(server: TestServer, label: string): Promise<TestCourse> {
   const contextId = `${label}-${randomUUID()}`;
-  const course = { issuer: TEST_ISSUER, deploymentId: "test", contextId, title: `Test course ${label}` };
+  const course = { deploymentId: "test", contextId, title: `Test course ${label}` };
   const member = (name: string, role: CourseRole) =>
     sessionFor(server, {
-      user: { issuer: TEST_ISSUER, subject: `${contextId}:${name}`, displayName: name },
+      registration: TEST_REGISTRATION,
+      user: { subject: `${contextId}:${name}`, displayName: name },
       course,
       role,
     });

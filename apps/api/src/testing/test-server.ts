@@ -11,7 +11,15 @@ export interface TestServer extends RunningServer {
 }
 
 export async function startTestServer(env: Record<string, string | undefined>): Promise<TestServer> {
-  const config = loadConfig({ NODE_ENV: "test", PORT: "0", HOST: "127.0.0.1", LOG_LEVEL: "info", ...env });
+  const config = loadConfig({
+    NODE_ENV: "test",
+    PORT: "0",
+    HOST: "127.0.0.1",
+    LOG_LEVEL: "info",
+    // The test LMS (packages/test-lms) serves its registration endpoints on loopback.
+    LTI_ALLOW_PRIVATE_URLS: "on",
+    ...env,
+  });
   const logs: Record<string, unknown>[] = [];
   const sink = new Writable({
     write(chunk: Buffer, _enc, done) {

@@ -1,4 +1,4 @@
-// The About page (issue 5, item 5; survey S7): the background a student needs for the study component: what a
+// The About page (the paper's survey, S7): the background a student needs for the study component: what a
 // volume is, how direct volume rendering and isosurface rendering work (with the paper's equations), how they
 // compare, what each control does, and where the tool and its data come from.
 import { CAMERA_KEYS } from "@volumevisual/renderer/core";

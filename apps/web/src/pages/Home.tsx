@@ -1,11 +1,16 @@
 // The landing page: what VolumeVisual is, the way into the study component (every study data set, by domain),
 // and for signed-in people their course's quizzes (GET /api/placements).
-import { PlacementListSchema, type Placement } from "@volumevisual/quiz-schema";
+import {
+  DatasetCatalogueSchema,
+  PlacementListSchema,
+  type DatasetView,
+  type Placement,
+} from "@volumevisual/quiz-schema";
 import { useEffect, useState } from "react";
 import { Link } from "../router/router.tsx";
 import { quizPath, studyPath } from "../router/routes.ts";
 import { useSession } from "../lib/session/session.ts";
-import { CatalogueSchema, studyDatasets, type DatasetView } from "../study/data/api-schemas.ts";
+import { studyDatasets } from "../study/data/catalogue.ts";
 import "./pages.css";
 
 function useStudyCatalogue() {
@@ -16,7 +21,7 @@ function useStudyCatalogue() {
     fetch("/api/datasets", { credentials: "same-origin" })
       .then(async (res) => {
         if (!res.ok) throw new Error(`The server answered ${res.status}.`);
-        return CatalogueSchema.parse(await res.json()).datasets;
+        return DatasetCatalogueSchema.parse(await res.json()).datasets;
       })
       .then(
         (d) => live && setDatasets(d),

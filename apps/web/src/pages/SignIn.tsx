@@ -1,5 +1,6 @@
-// The development sign-in (issue 6, item 5): pick a name and a role in the demo course. It creates the same kind
-// of session an LTI launch does. When the server has it off (production), this page says how to get in instead.
+// The development sign-in (apps/api routes/dev-sign-in.ts): pick a name and a role in the demo course. It creates the
+// same kind of session an LTI launch does. When the server has it off (production), this page says how to get in
+// instead.
 import { useEffect, useState, type FormEvent } from "react";
 import {
   DevSignInInfoSchema,

@@ -1,18 +1,21 @@
-// Attempts allowed, time limit, due date and release policy of a placement (PUT /api/placements/:id/settings).
+// Attempts allowed, time limit, due date, release policy and when the correct answers show, of a placement
+// (PUT /api/placements/:id/settings).
 // The first three are each the quiz's own value, "none", or this placement's value; a change applies to attempts
 // already running (their deadlines are recomputed on the server). The due date is entered and shown in the
 // browser's time zone, named beside it. Only instructors save; TAs see the form read-only.
 import type { Placement, PlacementOverrides, QuizSettings } from "@volumevisual/quiz-schema";
-import { type FormEvent, type ReactNode, useId, useState } from "react";
+import { type FormEvent, type InputHTMLAttributes, type ReactNode, useId, useState } from "react";
 import { putPlacementSettings } from "../quiz/api/quiz-api.ts";
 import {
   formatInstant,
   formatMinutes,
   fromLocalInput,
+  revealAnswersText,
   timeZoneLabel,
   toLocalInput,
 } from "../quiz/intro/format-settings.ts";
 import { ReleasePolicyField } from "./ReleasePolicyField.tsx";
+import { RevealAnswersField } from "./RevealAnswersField.tsx";
 
 type Mode = "quiz" | "none" | "set";
 
@@ -20,6 +23,10 @@ interface FieldState {
   mode: Mode;
   text: string;
 }
+
+/** The whole numbers a placement may set, for the inputs and the check before saving alike. */
+const ATTEMPTS = { min: 1, max: 100 };
+const TIME_LIMIT_MINUTES = { min: 1, max: 10_080 };
 
 function initial(value: number | string | null | undefined, toText: (v: number | string) => string): FieldState {
   if (value === undefined) return { mode: "quiz", text: "" };
@@ -34,8 +41,8 @@ function OverrideField(props: {
   setLabel: string;
   state: FieldState;
   onChange: (s: FieldState) => void;
-  /** The value's input, named by `label` (the field's legend and the option's words). */
-  input: (id: string, label: string) => ReactNode;
+  /** The value's input (type, limits); its name is the field's legend and the option's words. */
+  input: InputHTMLAttributes<HTMLInputElement>;
   disabled: boolean;
   error: string | null;
 }) {
@@ -64,7 +71,13 @@ function OverrideField(props: {
       {radio("none", props.noneLabel)}
       <div className="vv-admin__set">
         {radio("set", props.setLabel)}
-        {props.input(inputId, `${props.legend}: ${props.setLabel.replace(/:$/, "")}`)}
+        <input
+          {...props.input}
+          id={inputId}
+          aria-label={`${props.legend}: ${props.setLabel.replace(/:$/, "")}`}
+          value={props.state.text}
+          onChange={(e) => props.onChange({ mode: "set", text: e.target.value })}
+        />
       </div>
       {props.error && (
         <p id={errorId} className="vv-admin__error" role="alert">
@@ -86,6 +99,8 @@ export function SettingsForm(props: {
   const [limit, setLimit] = useState(() => initial(o.timeLimitMinutes, String));
   const [due, setDue] = useState(() => initial(o.dueAt, (v) => toLocalInput(String(v))));
   const [release, setRelease] = useState(props.placement.settings.releasePolicy);
+  const quizNeverReveals = !props.quizSettings.revealAnswersAfterRelease;
+  const [reveal, setReveal] = useState(o.revealAnswers ?? props.placement.settings.revealAnswers);
   const [errors, setErrors] = useState<Record<string, string>>({});
   const [busy, setBusy] = useState(false);
   const [result, setResult] = useState<{ ok: boolean; text: string } | null>(null);
@@ -94,12 +109,11 @@ export function SettingsForm(props: {
   const zone = timeZoneLabel();
 
   function overrides(): PlacementOverrides | null {
-    const next: PlacementOverrides = { releasePolicy: release };
+    const next: PlacementOverrides = { releasePolicy: release, ...(!quizNeverReveals && { revealAnswers: reveal }) };
     const errs: Record<string, string> = {};
     const int = (
       s: FieldState,
-      min: number,
-      max: number,
+      { min, max }: { min: number; max: number },
       key: "attemptsAllowed" | "timeLimitMinutes",
       what: string,
     ) => {
@@ -113,8 +127,8 @@ export function SettingsForm(props: {
         errs[key] = `${what} must be a whole number from ${min} to ${max}.`;
       else next[key] = n;
     };
-    int(attempts, 1, 100, "attemptsAllowed", "Attempts");
-    int(limit, 1, 10_080, "timeLimitMinutes", "The time limit");
+    int(attempts, ATTEMPTS, "attemptsAllowed", "Attempts");
+    int(limit, TIME_LIMIT_MINUTES, "timeLimitMinutes", "The time limit");
     if (due.mode === "none") next.dueAt = null;
     else if (due.mode === "set") {
       const iso = fromLocalInput(due.text);
@@ -156,7 +170,7 @@ export function SettingsForm(props: {
         {effective.releasePolicy === "auto"
           ? "scores are released once an attempt is fully graded"
           : "scores wait for staff to release them"}
-        .
+        ; correct answers: {revealAnswersText(effective, "student").toLowerCase()}.
       </p>
       <form onSubmit={(e) => void save(e)} className="vv-admin__form" noValidate>
         <OverrideField
@@ -168,19 +182,7 @@ export function SettingsForm(props: {
           onChange={setAttempts}
           disabled={disabled}
           error={errors["attemptsAllowed"] ?? null}
-          input={(id, label) => (
-            <input
-              id={id}
-              aria-label={label}
-              type="number"
-              min={1}
-              max={100}
-              step={1}
-              inputMode="numeric"
-              value={attempts.text}
-              onChange={(e) => setAttempts({ mode: "set", text: e.target.value })}
-            />
-          )}
+          input={{ type: "number", ...ATTEMPTS, step: 1, inputMode: "numeric" }}
         />
         <OverrideField
           legend="Time limit per attempt"
@@ -191,19 +193,7 @@ export function SettingsForm(props: {
           onChange={setLimit}
           disabled={disabled}
           error={errors["timeLimitMinutes"] ?? null}
-          input={(id, label) => (
-            <input
-              id={id}
-              aria-label={label}
-              type="number"
-              min={1}
-              max={10_080}
-              step={1}
-              inputMode="numeric"
-              value={limit.text}
-              onChange={(e) => setLimit({ mode: "set", text: e.target.value })}
-            />
-          )}
+          input={{ type: "number", ...TIME_LIMIT_MINUTES, step: 1, inputMode: "numeric" }}
         />
         <OverrideField
           legend="Due date"
@@ -214,17 +204,15 @@ export function SettingsForm(props: {
           onChange={setDue}
           disabled={disabled}
           error={errors["dueAt"] ?? null}
-          input={(id, label) => (
-            <input
-              id={id}
-              aria-label={label}
-              type="datetime-local"
-              value={due.text}
-              onChange={(e) => setDue({ mode: "set", text: e.target.value })}
-            />
-          )}
+          input={{ type: "datetime-local" }}
         />
         <ReleasePolicyField value={release} onChange={setRelease} disabled={disabled} />
+        <RevealAnswersField
+          value={reveal}
+          onChange={setReveal}
+          disabled={disabled}
+          quizNeverReveals={quizNeverReveals}
+        />
         <p className="vv-muted">
           At the due date no attempt can start, and running attempts are submitted. Times are in your time zone, {zone};
           students see the due date in theirs.

@@ -2,13 +2,12 @@
 // instructors and TAs: the attempts allowed, time limit, due date (each the quiz's own value, none, or a value of
 // this placement's) and release policy; extra time and attempts for individual students (applied to attempts
 // already running); the automatic grader's queue; the students' attempts with the grader's results, scoring by
-// hand and release; regrades; and the LMS grade deliveries.
+// hand and release; and regrades.
 import { useMemo } from "react";
 import { Link } from "../router/router.tsx";
 import { quizPath } from "../router/routes.ts";
 import { AccommodationsSection } from "./AccommodationsSection.tsx";
 import { AttemptsSection } from "./AttemptsSection.tsx";
-import { GradePassbackSection } from "./GradePassbackSection.tsx";
 import { AutomaticGradingSection } from "./grading/AutomaticGradingSection.tsx";
 import { useGradingStatus } from "./grading/use-grading-status.ts";
 import { questionTitles } from "./question-titles.ts";
@@ -19,9 +18,9 @@ import "../quiz/quiz.css";
 import "./placements.css";
 
 export default function SettingsPage({ placementId }: { placementId: string }) {
-  const { state, update, reloadAttempts } = usePlacementAdmin(placementId);
+  const { state, update, reloadAttempts, refreshNotice } = usePlacementAdmin(placementId);
   // The grader's progress shows in the attempts list (totals, failures), so each change reloads the attempts.
-  const grading = useGradingStatus(placementId, () => void reloadAttempts().catch(() => undefined));
+  const grading = useGradingStatus(placementId, () => void reloadAttempts());
   const quiz = state.status === "ready" ? state.data.quiz : null;
   const titleOf = useMemo(() => questionTitles(quiz ?? { questions: [] }), [quiz]);
   if (state.status === "loading")
@@ -70,6 +69,14 @@ export default function SettingsPage({ placementId }: { placementId: string }) {
         onChanged={() => void reloadAttempts()}
       />
       <AutomaticGradingSection placementId={placementId} grading={grading} titleOf={titleOf} />
+      {refreshNotice && (
+        <p className="vv-notice vv-notice--error" role="alert">
+          {refreshNotice.message}{" "}
+          <button type="button" className="vv-button vv-button--small" onClick={() => void reloadAttempts()}>
+            Try again
+          </button>
+        </p>
+      )}
       <AttemptsSection
         placementId={placementId}
         quiz={data.quiz}
@@ -86,7 +93,6 @@ export default function SettingsPage({ placementId }: { placementId: string }) {
         titleOf={titleOf}
         onApplied={() => void reloadAttempts()}
       />
-      <GradePassbackSection placementId={placementId} />
     </main>
   );
 }

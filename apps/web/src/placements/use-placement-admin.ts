@@ -1,8 +1,9 @@
 // Everything the settings page shows, loaded together and reloadable by part: the placement (settings and
 // overrides), the quiz with its keys and rubrics (staff may see them), the accommodations, the attempts, and who
-// is signed in (only instructors may change settings and accommodations; TAs grade).
+// is signed in (only instructors may change settings and accommodations; TAs grade). Reloading the attempts never
+// throws: a failed reload is a notice the page shows with a way to try again (attempts-refresh.ts).
 import type { Accommodation, Placement, Quiz, SessionInfo, StaffAttempt } from "@volumevisual/quiz-schema";
-import { useCallback, useEffect, useState } from "react";
+import { useCallback, useEffect, useMemo, useState } from "react";
 import {
   fetchAccommodations,
   fetchPlacement,
@@ -10,6 +11,7 @@ import {
   fetchSessionInfo,
   fetchStaffAttempts,
 } from "../quiz/api/quiz-api.ts";
+import { attemptsRefresher, type RefreshNotice } from "./attempts-refresh.ts";
 
 export interface PlacementAdmin {
   placement: Placement;
@@ -57,13 +59,16 @@ export function usePlacementAdmin(placementId: string) {
     setState((s) => (s.status === "ready" ? { status: "ready", data: { ...s.data, ...patch } } : s));
   }, []);
 
-  const reloadAttempts = useCallback(async () => {
-    const [attempts, accommodations] = await Promise.all([
-      fetchStaffAttempts(placementId),
-      fetchAccommodations(placementId),
-    ]);
-    update({ attempts, accommodations });
-  }, [placementId, update]);
+  const [refreshNotice, setRefreshNotice] = useState<RefreshNotice | null>(null);
+  const reloadAttempts = useMemo(
+    () =>
+      attemptsRefresher(
+        () => Promise.all([fetchStaffAttempts(placementId), fetchAccommodations(placementId)]),
+        ([attempts, accommodations]) => update({ attempts, accommodations }),
+        setRefreshNotice,
+      ),
+    [placementId, update],
+  );
 
-  return { state, update, reloadAttempts };
+  return { state, update, reloadAttempts, refreshNotice };
 }

@@ -1,4 +1,4 @@
-// The quiz player at /quiz/<placementId> (paper section 4.3, Figure 5; issue 6, item 3), where an LTI launch sends
+// The quiz player at /quiz/<placementId> (paper section 4.3, Figure 5), where an LTI launch sends
 // a student. One study store (the study component's viewer and dataset slices, plus the quiz attempt's slice),
 // one render stage and one QuizSession per page; the current question is kept in the address (?q=) so that a
 // reload comes back to it. What shows depends on the session's phase: the start page, the attempt, or a

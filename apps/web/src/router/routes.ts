@@ -1,4 +1,4 @@
-// The app's client-side routes (issue 5): one table of path patterns, matched by a pure function so that the
+// The app's client-side routes: one table of path patterns, matched by a pure function so that the
 // shell, links and tests agree. Another page is one line here and one in App.tsx's page map (TypeScript insists).
 // Server-side paths (/api/*, /lti/*, /datasets/*) never reach the client router (apps/api routes/static.ts).
 

@@ -1,4 +1,4 @@
-// The study component (paper section 4, Figure 1; issue 5): /study/<datasetId> with the view state in the query.
+// The study component (paper section 4, Figure 1): /study/<datasetId> with the view state in the query.
 // Wires the store, the render stage and the address together, and fills the workspace layout with the two
 // panels, the transfer function editor and color picker, and the control panel.
 import { useEffect, useState } from "react";

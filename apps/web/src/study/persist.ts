@@ -1,5 +1,5 @@
 // What the study component remembers between visits, in localStorage: the folded groups, the pipeline strips,
-// and whether the onboarding tour was seen (issue 5, item 5: "skippable and remembered"). Read through zod, so a
+// and whether the onboarding tour was seen (it is skippable and remembered). Read through zod, so a
 // hand-edited or older entry falls back to the defaults instead of breaking the page.
 import { z } from "zod";
 import { CONTROL_GROUPS, type UiPreferences } from "./store/ui-slice.ts";

@@ -1,11 +1,11 @@
-// The address and the store kept in step (issue 5, item 7; URL contract in ARCHITECTURE.md): /study/<id>?<view
+// The address and the store kept in step (the URL contract is state/url-state.ts): /study/<id>?<view
 // state> opens that data set in that exact view; every change is written back (replaceState, debounced), so the
 // address can be copied at any moment; a pristine view keeps the bare address. Back and forward restore views.
 import { useEffect, useRef } from "react";
 import { deepEqual } from "../lib/equal/deep-equal.ts";
 import { navigate, useLocation } from "../router/router.tsx";
 import { studyPath } from "../router/routes.ts";
-import { firstStudyDataset } from "./data/api-schemas.ts";
+import { firstStudyDataset } from "./data/catalogue.ts";
 import { decodeViewState, encodeViewState, linkVariable } from "./state/url-state.ts";
 import type { StudyState, StudyStore } from "./store/study-store.ts";
 

@@ -4,6 +4,7 @@ import { AnswerRecordSchema } from "../quiz/answer.ts";
 import { AttemptSummarySchema, CriterionResultSchema, GradedImagesSchema } from "../quiz/attempt.ts";
 import { CriterionIdSchema, QuestionIdSchema } from "../quiz/ids.ts";
 import { QuizSchema } from "../quiz/quiz.ts";
+import { storableText } from "../text.ts";
 
 /** `auto`: choice questions at submit (or an empty answer); `grader`: the automatic grader; `staff`: a person. */
 export const ScoreSourceSchema = z.enum(["auto", "grader", "staff"]);
@@ -126,7 +127,7 @@ export const RegradeRequestSchema = z.object({
   questionId: QuestionIdSchema.optional(),
   /** Grade with the rubrics and keys of this quiz version; the quiz's current version when left out. */
   quizVersionId: z.uuid().optional(),
-  reason: z.string().max(500).default(""),
+  reason: storableText(z.string().max(500)).default(""),
 });
 export type RegradeRequest = z.output<typeof RegradeRequestSchema>;
 
@@ -214,12 +215,12 @@ export const ScoreInputSchema = z
         z.object({
           id: CriterionIdSchema,
           points: z.number().min(0).max(1000),
-          comment: z.string().max(2000).default(""),
+          comment: storableText(z.string().max(2000)).default(""),
         }),
       )
       .max(30)
       .optional(),
-    feedback: z.string().max(10_000).default(""),
+    feedback: storableText(z.string().max(10_000)).default(""),
   })
   .refine((s) => s.points !== undefined || s.criteria !== undefined, "give points or criteria");
 export type ScoreInput = z.output<typeof ScoreInputSchema>;

@@ -1,6 +1,7 @@
 // A quiz placed in a course (an LTI resource link), the instructor's settings for it, and students' extra time.
 import { z } from "zod";
 import { AttemptSummarySchema } from "../quiz/attempt.ts";
+import { storableText } from "../text.ts";
 
 const instant = z.iso.datetime({ offset: true });
 
@@ -15,11 +16,22 @@ const instant = z.iso.datetime({ offset: true });
 export const ReleasePolicySchema = z.enum(["hold", "auto"]);
 export type ReleasePolicy = z.infer<typeof ReleasePolicySchema>;
 
+/**
+ * When a student's released results show the answer key (the correct options and the explanations): `never`;
+ * `after_last_attempt`, once the student can start no other attempt (all used, or the due date passed); or
+ * `after_due_date` (the default), once the due date has passed, and where there is none, after the last attempt.
+ * Never while one of the student's attempts is still running. A quiz file's `revealAnswersAfterRelease: false`
+ * means `never`, whatever the placement says.
+ */
+export const RevealAnswersSchema = z.enum(["never", "after_last_attempt", "after_due_date"]);
+export type RevealAnswers = z.infer<typeof RevealAnswersSchema>;
+
 export const PlacementOverridesSchema = z.object({
   attemptsAllowed: z.number().int().min(1).max(100).nullable().optional(),
   timeLimitMinutes: z.number().int().min(1).max(10_080).nullable().optional(),
   dueAt: instant.nullable().optional(),
   releasePolicy: ReleasePolicySchema.optional(),
+  revealAnswers: RevealAnswersSchema.optional(),
 });
 export type PlacementOverrides = z.output<typeof PlacementOverridesSchema>;
 
@@ -29,6 +41,7 @@ export const EffectiveSettingsSchema = z.object({
   timeLimitMinutes: z.number().int().nullable(),
   dueAt: z.iso.datetime().nullable(),
   releasePolicy: ReleasePolicySchema,
+  revealAnswers: RevealAnswersSchema,
 });
 export type EffectiveSettings = z.output<typeof EffectiveSettingsSchema>;
 
@@ -37,7 +50,7 @@ export const AccommodationInputSchema = z.object({
   extraTimeMinutes: z.number().int().min(0).max(10_080).default(0),
   /** Added to the attempts this student may start. */
   extraAttempts: z.number().int().min(0).max(100).default(0),
-  note: z.string().max(500).default(""),
+  note: storableText(z.string().max(500)).default(""),
 });
 export type AccommodationInput = z.output<typeof AccommodationInputSchema>;
 

@@ -1,6 +1,7 @@
 // Who is signed in. A session belongs to one user in one course with one role, as an LTI launch gives them; the
 // development sign-in creates the same kind of session in a demo course.
 import { z } from "zod";
+import { DISPLAY_NAME_MAX, storableText } from "../text.ts";
 
 export const CourseRoleSchema = z.enum(["student", "ta", "instructor"]);
 export type CourseRole = z.infer<typeof CourseRoleSchema>;
@@ -15,12 +16,9 @@ export type SessionInfo = z.output<typeof SessionInfoSchema>;
 
 export const DevSignInRequestSchema = z.object({
   /** Any name; the same name signs in as the same demo user again. */
-  name: z
-    .string()
-    .trim()
-    .min(1, "type a name")
-    .max(80)
-    .refine((s) => /[\p{L}\p{N}]/u.test(s), "must contain a letter or a digit"),
+  name: storableText(
+    z.string().trim().min(1, "type a name").max(DISPLAY_NAME_MAX, `at most ${DISPLAY_NAME_MAX} characters`),
+  ).refine((s) => /[\p{L}\p{N}]/u.test(s), "must contain a letter or a digit"),
   role: CourseRoleSchema,
 });
 export type DevSignInRequest = z.output<typeof DevSignInRequestSchema>;

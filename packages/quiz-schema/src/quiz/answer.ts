@@ -3,6 +3,7 @@
 // only grows); the server keeps the highest version and answers a stale one with 409.
 import { z } from "zod";
 import { RenderParamsSchema, type RenderParams } from "../render-params.ts";
+import { storableText } from "../text.ts";
 import { OptionIdSchema, QuestionIdSchema } from "./ids.ts";
 import type { Question } from "./question.ts";
 import { sameDataset, type ControlGroup } from "./scene.ts";
@@ -21,7 +22,7 @@ export const MultipleChoiceAnswerSchema = z.object({
     .max(26)
     .refine((ids) => new Set(ids).size === ids.length, "lists an option twice"),
 });
-export const TextAnswerSchema = z.object({ kind: z.literal("text"), text: z.string().max(20_000) });
+export const TextAnswerSchema = z.object({ kind: z.literal("text"), text: storableText(z.string().max(20_000)) });
 export const ParameterAnswerSchema = z.object({ kind: z.literal("parameter-task"), params: RenderParamsSchema });
 
 export const AnswerValueSchema = z.discriminatedUnion("kind", [

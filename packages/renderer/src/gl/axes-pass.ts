@@ -12,7 +12,7 @@ import {
 } from "three";
 import { axesGeometry } from "../core/axes-geometry.ts";
 import type { VolumeBox } from "../core/camera.ts";
-import { axesProgram } from "../shaders/programs.ts";
+import { axesProgram, type ShaderSources } from "../shaders/programs.ts";
 import type { PanelFrame } from "./dvr-pass.ts";
 import type { MaterialCache } from "./materials.ts";
 
@@ -25,8 +25,8 @@ export class AxesPass {
   private lines: LineSegments | null = null;
   private readonly material;
 
-  constructor(materials: MaterialCache) {
-    this.material = materials.get(axesProgram(), this.uniforms, (m) => {
+  constructor(materials: MaterialCache, sources: ShaderSources) {
+    this.material = materials.get(axesProgram(sources), this.uniforms, (m) => {
       m.depthTest = true;
       m.depthWrite = true;
     });

@@ -26,7 +26,7 @@ import type { RenderParams } from "@volumevisual/quiz-schema";
 import { clippedBox, objectToIndex, type CameraMatrices, type VolumeBox } from "../core/camera.ts";
 import { stepLength } from "../core/sampling.ts";
 import type { VolumeEncoding } from "../core/volume-encoding.ts";
-import { dvrProgram, type DvrVariant } from "../shaders/programs.ts";
+import { dvrProgram, type DvrVariant, type ShaderSources } from "../shaders/programs.ts";
 import type { MaterialCache } from "./materials.ts";
 
 /** The cube [0, 1]^3 as 12 triangles, wound counter-clockwise seen from outside. */
@@ -74,6 +74,7 @@ export class DvrPass {
   constructor(
     private readonly materials: MaterialCache,
     transfer: DataTexture,
+    private readonly sources: ShaderSources,
   ) {
     const geometry = unitCube();
     this.uniforms = {
@@ -106,7 +107,7 @@ export class DvrPass {
   }
 
   private material(variant: DvrVariant) {
-    return this.materials.get(dvrProgram(variant), this.uniforms, (m) => {
+    return this.materials.get(dvrProgram(variant, this.sources), this.uniforms, (m) => {
       m.blending = CustomBlending;
       m.blendSrc = m.blendSrcAlpha = OneFactor;
       m.blendDst = m.blendDstAlpha = OneMinusSrcAlphaFactor;

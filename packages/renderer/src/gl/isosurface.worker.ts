@@ -1,4 +1,4 @@
-// Marching cubes off the main thread (issue 4, item 3: an isovalue without a prebuilt mesh). Holds one volume;
+// Marching cubes off the main thread, for an isovalue without a prebuilt mesh. Holds one volume;
 // answers extract requests with transferable mesh buffers. Driven by isosurface-extractor.ts.
 import { createVolume, marchingCubes, type Volume } from "@volumevisual/volume";
 import type { IsosurfaceRequest, IsosurfaceResponse } from "./isosurface-extractor.ts";

@@ -17,7 +17,7 @@ import type { RenderParams } from "@volumevisual/quiz-schema";
 import { clippedBox, meshToObject, type VolumeBox } from "../core/camera.ts";
 import type { IsoMesh } from "../core/iso-mesh.ts";
 import { transferColor } from "../core/transfer-table.ts";
-import { meshProgram } from "../shaders/programs.ts";
+import { meshProgram, type ShaderSources } from "../shaders/programs.ts";
 import type { PanelFrame } from "./dvr-pass.ts";
 import type { MaterialCache } from "./materials.ts";
 
@@ -27,7 +27,7 @@ export class MeshPass {
   private mesh: Mesh | null = null;
   private readonly material;
 
-  constructor(materials: MaterialCache) {
+  constructor(materials: MaterialCache, sources: ShaderSources) {
     this.uniforms = {
       uMeshToObject: { value: new Matrix4() },
       uObjectToClip: { value: new Matrix4() },
@@ -39,7 +39,7 @@ export class MeshPass {
       uLight: { value: new Vector4() },
       uWrap: { value: 0 },
     };
-    this.material = materials.get(meshProgram(), this.uniforms, (m) => {
+    this.material = materials.get(meshProgram(sources), this.uniforms, (m) => {
       m.side = DoubleSide;
       m.depthTest = true;
       m.depthWrite = true;

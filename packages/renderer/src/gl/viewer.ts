@@ -12,6 +12,7 @@ import { blockOccupancy, blockRanges, type BlockRanges } from "../core/empty-spa
 import { TRANSFER_TABLE_SIZE, buildTransferTable } from "../core/transfer-table.ts";
 import { chooseVolumeEncoding, type GpuCapabilities, type VolumeEncoding } from "../core/volume-encoding.ts";
 import type { ReferenceImage as PixelImage } from "../reference/dvr.ts";
+import { SHIPPED_SHADERS, type ShaderSources } from "../shaders/programs.ts";
 import type { ShaderCompileError } from "../shaders/shader-error.ts";
 import { AxesPass } from "./axes-pass.ts";
 import { DvrPass, type PanelFrame, type VolumeState } from "./dvr-pass.ts";
@@ -58,6 +59,8 @@ export interface ViewerOptions {
   preserveDrawingBuffer?: boolean;
   /** Store 16-bit and float data as this format (to exercise a fallback); default chooses per voxel type and GPU. */
   volumeFormat?: "r32f" | "r16f";
+  /** The shaders to draw with: only the image tests' negative controls pass a broken copy. Default the shipped. */
+  shaderSources?: ShaderSources;
   /** Frames scheduled by invalidate() that fail report here (render() throws instead). */
   onError?: (error: ShaderCompileError | Error) => void;
   onContextLost?: () => void;
@@ -122,9 +125,10 @@ export function createViewer(canvas: HTMLCanvasElement, options: ViewerOptions =
   const camera = new Camera();
   const materials = new MaterialCache(renderer);
   const transfer = createTransferTexture(TRANSFER_TABLE_SIZE, capabilities.floatLinear);
-  const dvr = new DvrPass(materials, transfer);
-  const iso = new MeshPass(materials);
-  const axes = new AxesPass(materials);
+  const sources = options.shaderSources ?? SHIPPED_SHADERS;
+  const dvr = new DvrPass(materials, transfer, sources);
+  const iso = new MeshPass(materials, sources);
+  const axes = new AxesPass(materials, sources);
   const clearColor = new Color();
   const panels: PanelState[] = [];
   // The isosurface's depth for superimposed panels (float, so that rays end exactly where the surface is).

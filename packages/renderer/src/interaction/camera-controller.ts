@@ -1,4 +1,4 @@
-// The camera controller shared by the panels (issue 4, item 5): mouse, touch and keyboard on any number of DOM
+// The camera controller shared by the panels: mouse, touch and keyboard on any number of DOM
 // elements turn into new views through view-math.ts. It keeps no view of its own: it reads the current one from
 // getView() when a gesture starts and reports every change through onViewChange, so the app's store stays the
 // source of truth (and the sliders, which write the same store, stay in step).

@@ -1,4 +1,4 @@
-// What each gesture does to a view (issue 4, item 5), as pure functions of the view and the panel's size in CSS
+// What each gesture does to a view, as pure functions of the view and the panel's size in CSS
 // pixels, so that mouse, touch, keyboard and the paper's sliders agree and Node can test them:
 //   rotate  a drag turns the volume about its center, about the screen axis perpendicular to the drag (half a
 //           turn for a drag across the panel's shorter side), as a virtual trackball does;

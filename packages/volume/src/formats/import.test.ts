@@ -133,7 +133,7 @@ describe("format detection and clear errors", () => {
     });
   });
 
-  it("reports a truncated NRRD body in the issue's words", async () => {
+  it("reports a truncated NRRD body with the bytes it needs and the bytes the file holds", async () => {
     const header = new TextEncoder().encode(
       "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 256 256 256\nencoding: raw\n\n",
     );

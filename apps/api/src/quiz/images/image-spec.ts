@@ -1,6 +1,6 @@
-// Which still images a question shows (issue 6, item 2): a parameter task's reference image, rendered from its
-// hidden reference RenderParams, and each figure, rendered from the author's RenderParams. Students get the images,
-// never the parameters: the URL names the question and the image, and the server looks the parameters up.
+// Which still images a question shows (served by routes/quiz-images.ts): a parameter task's reference image, rendered
+// from its hidden reference RenderParams, and each figure, rendered from the author's RenderParams. Students get the
+// images, never the parameters: the URL names the question and the image, and the server looks the parameters up.
 import { createHash } from "node:crypto";
 import type { Question, Quiz, RenderMode, RenderParams } from "@volumevisual/quiz-schema";
 

@@ -1,4 +1,4 @@
-// The color picker of the study component (paper section 4.2 and Figure 1 (a)-2; issue 5, item 3): a hue strip
+// The color picker of the study component (paper section 4.2 and Figure 1 (a)-2): a hue strip
 // and a saturation/brightness area driven by d3-drag, a hex field and a palette of swatches. Controlled: it shows
 // `color` and reports each change with an Edit for the host's undo history. The host decides what the color
 // applies to (for the transfer function editor: applyColorToSelection).

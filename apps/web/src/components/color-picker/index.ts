@@ -1,4 +1,4 @@
-// The color picker (issue 5, item 3) and its props.
+// The color picker (ARCHITECTURE.md, "The transfer function editor and the color picker") and its props.
 export { ColorPicker } from "./ColorPicker.tsx";
 export type { Swatch, SwatchGroup } from "./model/palette.ts";
 export { PALETTE } from "./model/palette.ts";

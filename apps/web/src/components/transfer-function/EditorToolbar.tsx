@@ -1,5 +1,5 @@
 // The editor's buttons: undo and redo, adding and deleting points without a pointer, the histogram scale, and the
-// color map presets. Every control's accessible name is its visible text (issue 5, item 6).
+// color map presets. Every control's accessible name is its visible text.
 import type { HistogramScale } from "./model/histogram.ts";
 import { COLOR_MAPS } from "./model/color-maps.ts";
 import type { UndoControls } from "./types.ts";

@@ -1,4 +1,4 @@
-// The transfer function editor of the study component (paper section 4.2 and Figure 1 (a)-1; issue 5, item 3):
+// The transfer function editor of the study component (paper section 4.2 and Figure 1 (a)-1):
 // the color-and-opacity map over the data set's histogram, d3 control points for opacity, color stops on the color
 // bar, the isovalue marker, undo and redo. Controlled: it draws `value` and reports each change with an Edit that
 // says how the host's history (lib/history) should group it.

@@ -1,5 +1,6 @@
-// The transfer function editor (issue 5, item 3) and what a host needs to wire it: the selection it shares with
-// the color picker, the edits the picker applies to it, and the types of its props.
+// The transfer function editor (ARCHITECTURE.md, "The transfer function editor and the color picker") and what a host
+// needs to wire it: the selection it shares with the color picker, the edits the picker applies to it, and the types of
+// its props.
 export type { ColorTarget } from "./model/color-target.ts";
 export { applyColorToSelection, colorTarget } from "./model/color-target.ts";
 export type { ColorMap } from "./model/color-maps.ts";

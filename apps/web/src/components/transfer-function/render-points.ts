@@ -1,6 +1,6 @@
 // The control points, drawn and kept in step with the function by d3 joins (paper section 4.2: "control points on
 // the map are rendered by D3.js"). Each point is a focusable role="slider" whose value text reads in data units,
-// so keyboard and screen reader users get what the pointer gets (issue 5, item 6). Points are keyed by index: a
+// so keyboard and screen reader users get what the pointer gets. Points are keyed by index: a
 // drag never reorders nodes (model/nodes.ts), so the focused element keeps naming the node being moved.
 import type { ColorNode, OpacityNode, TransferFunction } from "@volumevisual/quiz-schema";
 import { line, select } from "d3";

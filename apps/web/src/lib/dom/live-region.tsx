@@ -1,4 +1,4 @@
-// Polite announcements for screen readers (issue 5, item 6): what an action did, said once, without moving focus.
+// Polite announcements for screen readers: what an action did, said once, without moving focus.
 import { type CSSProperties, useCallback, useState } from "react";
 
 const visuallyHidden: CSSProperties = {

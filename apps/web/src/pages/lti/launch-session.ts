@@ -6,11 +6,6 @@
 const FRAGMENT = /(?:^#|&)vv_session=([A-Za-z0-9_-]{20,100})(?:&|$)/;
 const STORAGE_KEY = "vv_session";
 
-let token: string | null = null;
-
-/** The bearer token of this tab's launch, if it has one. */
-export const launchSessionToken = (): string | null => token;
-
 function remember(t: string): void {
   try {
     window.sessionStorage.setItem(STORAGE_KEY, t);
@@ -42,6 +37,7 @@ export function bearerFetch(original: typeof fetch, bearer: string, origin: stri
 /** Call once, before the app renders. */
 export function takeLaunchSession(): void {
   const m = FRAGMENT.exec(window.location.hash);
+  let token: string | null;
   if (m?.[1]) {
     token = m[1];
     remember(token);

@@ -27,7 +27,7 @@ import {
   type ScoreInput,
 } from "@volumevisual/quiz-schema";
 import { z } from "zod";
-import { HttpError } from "../../study/data/http.ts";
+import { errorOf, HttpError } from "../../lib/http/http-error.ts";
 
 /** Only what the settings page reads of /api/roster (apps/api routes/lti-api.ts). */
 const RosterStudentsSchema = z.object({
@@ -39,15 +39,6 @@ const RosterStudentsSchema = z.object({
 export { HttpError };
 
 const enc = encodeURIComponent;
-
-async function errorOf(res: Response): Promise<HttpError> {
-  try {
-    const body = (await res.json()) as { error?: { code?: string; message?: string } };
-    return new HttpError(res.status, body.error?.message ?? `The server answered ${res.status}.`, body.error?.code);
-  } catch {
-    return new HttpError(res.status, `The server answered ${res.status} ${res.statusText}.`);
-  }
-}
 
 async function call<S extends z.ZodType>(
   schema: S,

@@ -1,12 +1,13 @@
 // Before an attempt: what the quiz is, how long it takes, when it is due (with the time zone), the attempts left,
-// when scores are shown, and the Start button. Staff who open the student's page are sent to the settings page instead.
+// when scores and the correct answers are shown, and the Start button. Staff who open the student's page are sent
+// to the settings page instead.
 import type { Placement } from "@volumevisual/quiz-schema";
 import { Link } from "../../router/router.tsx";
 import { Markdown } from "../text/Markdown.tsx";
 import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
 import { QuizNotices } from "../player/QuizNotices.tsx";
-import { formatInstant, formatMinutes } from "./format-settings.ts";
+import { formatInstant, formatMinutes, revealAnswersText } from "./format-settings.ts";
 
 export function QuizFacts({ placement }: { placement: Placement }) {
   const s = placement.settings;
@@ -36,6 +37,8 @@ export function QuizFacts({ placement }: { placement: Placement }) {
           ? "Shown to you as soon as every answer of your attempt is graded"
           : "Shown to you when your instructor releases them"}
       </dd>
+      <dt>Correct answers</dt>
+      <dd>{revealAnswersText(s)}</dd>
     </dl>
   );
 }

@@ -1,4 +1,6 @@
-// Placement settings in words for students and instructors: time limits, due dates with their time zone, attempts.
+// Placement settings in words for students and instructors: time limits, due dates with their time zone, attempts,
+// and when the answer key is shown.
+import type { EffectiveSettings } from "@volumevisual/quiz-schema";
 
 /** The browser's time zone, e.g. "Europe/Berlin (UTC+01:00)". */
 export function timeZoneLabel(at: Date = new Date()): string {
@@ -45,4 +47,18 @@ export function fromLocalInput(value: string): string | null {
   if (!/^\d{4}-\d{2}-\d{2}T\d{2}:\d{2}(:\d{2})?$/.test(value)) return null;
   const d = new Date(value);
   return Number.isNaN(d.getTime()) ? null : d.toISOString();
+}
+
+/**
+ * When the correct answers show, to the student (`you`) or to staff (`student`); the rule is the server's
+ * (apps/api/src/quiz/reveal.ts).
+ */
+export function revealAnswersText(
+  s: Pick<EffectiveSettings, "revealAnswers" | "dueAt">,
+  reader: "you" | "student" = "you",
+): string {
+  if (s.revealAnswers === "never") return "Not shown";
+  const scores = reader === "you" ? "your released scores" : "the student's released scores";
+  if (s.revealAnswers === "after_due_date" && s.dueAt !== null) return `Shown with ${scores} after the due date`;
+  return `Shown with ${scores} once ${reader === "you" ? "you have" : "they have"} no attempt left`;
 }

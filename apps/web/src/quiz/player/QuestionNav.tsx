@@ -1,4 +1,4 @@
-// Every question of the attempt in its order, each marked answered or not (issue 6, item 3); the current one is
+// Every question of the attempt in its order, each marked answered or not; the current one is
 // aria-current. Plain buttons in a list, so Tab and Enter are all a keyboard needs.
 import type { StudentQuestion } from "@volumevisual/quiz-schema";
 import { isAnswered, questionLabel } from "../state/answered.ts";

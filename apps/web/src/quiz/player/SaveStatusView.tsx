@@ -1,4 +1,4 @@
-// How saving goes, in words (issue 6, item 3: "Saved", "Saving…", "Offline — will retry"). Only problems are
+// How saving goes, in words ("Saved", "Saving…", "Offline — will retry"). Only problems are
 // announced to screen readers; "Saving…" and "Saved" alternate with every pause in typing and would be noise.
 import { useEffect, useState } from "react";
 import { useQuiz } from "../state/quiz-slice.ts";

@@ -1,4 +1,4 @@
-// Submit with confirmation (issue 6, item 3): a modal dialog (the browser's <dialog>: focus moves in and stays,
+// Submit with confirmation: a modal dialog (the browser's <dialog>: focus moves in and stays,
 // Escape closes) that lists the questions not answered yet, each a way back to it, and says what submitting means.
 import type { StudentQuestion } from "@volumevisual/quiz-schema";
 import { useEffect, useId, useRef } from "react";

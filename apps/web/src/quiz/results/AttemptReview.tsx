@@ -1,4 +1,4 @@
-// A submitted attempt (issue 6, item 3): before release, "submitted, waiting for grading" with the answers as
+// A submitted attempt: before release, "submitted, waiting for grading" with the answers as
 // saved (the API gives students no score before release: AttemptSummary.score and AttemptView.results are null);
 // after release, the score and, per question, the points, the feedback, the rubric criteria with what was found,
 // the grader's images of a rendering, and where the quiz reveals them the correct options and the explanation. The

@@ -1,7 +1,7 @@
-// Saving every change of an answer, automatically (issue 6, item 3: "a crash or a closed tab loses at most 2
-// seconds of work; no Save button"). A change is saved after a short pause in editing (DEBOUNCE_MS), and at the
-// latest MAX_WAIT_MS after the first unsaved change even while the student keeps editing; `flush` sends at once
-// (on visibilitychange/pagehide, with keepalive so the request outlives the page, and before submit).
+// Saving every change of an answer, automatically: a crash or a closed tab loses at most 2 seconds of work, and there
+// is no Save button (ARCHITECTURE.md, "Quiz player"). A change is saved after a short pause in editing (DEBOUNCE_MS),
+// and at the latest MAX_WAIT_MS after the first unsaved change even while the student keeps editing; `flush` sends at
+// once (on visibilitychange/pagehide, with keepalive so the request outlives the page, and before submit).
 //
 // Versions (apps/api quiz/save-answer.ts): each save carries the highest version this tab knows for the question
 // plus one, so a tab that has not seen another tab's or device's newer save sends a lower version and the server

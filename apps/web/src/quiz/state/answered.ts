@@ -20,6 +20,16 @@ export function questionLabel(question: StudentQuestion, index: number): string 
   return question.title ?? `Question ${index + 1}`;
 }
 
+/** The labels of questions by id, in the attempt's numbering, for notices ("Q2, Question 5"). */
+export function questionLabels(questions: readonly StudentQuestion[], ids: readonly string[]): string {
+  return ids
+    .map((id) => {
+      const i = questions.findIndex((q) => q.id === id);
+      return i >= 0 ? questionLabel(questions[i]!, i) : id;
+    })
+    .join(", ");
+}
+
 export function unansweredQuestions(
   questions: readonly StudentQuestion[],
   answers: Readonly<Record<string, AnswerValue>>,

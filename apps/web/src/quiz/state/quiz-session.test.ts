@@ -9,11 +9,12 @@ import {
   type AttemptSummary,
   type AttemptView,
   type Placement,
+  type DatasetVariableView,
+  type DatasetView,
   type RenderParams,
 } from "@volumevisual/quiz-schema";
 import { createVolume } from "@volumevisual/volume";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
-import type { DatasetView, VariableView } from "../../study/data/api-schemas.ts";
 import type { DatasetDeps } from "../../study/data/dataset-deps.ts";
 import { createStudyStore } from "../../study/store/study-store.ts";
 import type { PutOutcome, StartedAttempt } from "../api/quiz-api.ts";
@@ -54,7 +55,7 @@ const quiz = StudentQuizSchema.parse({
   ],
 });
 
-function variable(): VariableView {
+function variable(): DatasetVariableView {
   return {
     id: "value",
     name: "Value",
@@ -88,6 +89,7 @@ const dataset: DatasetView = {
   credit: { acknowledgement: "a", license: "l", source: "s" },
   paper: null,
   notes: [],
+  defaults: variable().defaults,
   url: "/api/datasets/ds",
   variables: [variable()],
 };
@@ -101,8 +103,31 @@ const deps: DatasetDeps = {
     Promise.resolve(
       createVolume({ dims: [2, 2, 2], spacing: [1, 1, 1], origin: [0, 0, 0], type: "uint8", data: new Uint8Array(8) }),
     ),
-  fetchStats: () => Promise.resolve({ range: [0, 255], mean: 0, std: 0, histogram: { min: 0, max: 255, counts: [] } }),
-  fetchSimilarity: () => Promise.resolve({ isovalues: [], representatives: [], representativeIndices: [] }),
+  fetchStats: () =>
+    Promise.resolve({
+      dataset: "ds",
+      variable: "value",
+      dims: [2, 2, 2],
+      type: "uint8",
+      spacing: [1, 1, 1],
+      range: [0, 255],
+      mean: 0,
+      std: 0,
+      histogram: { min: 0, max: 255, counts: [], nonFinite: 0 },
+      gradient: { min: 0, max: 0, mean: 0, p50: 0, p90: 0, p99: 0, histogram: { min: 0, max: 0, counts: [] } },
+    }),
+  fetchSimilarity: () =>
+    Promise.resolve({
+      dataset: "ds",
+      variable: "value",
+      isovalues: [],
+      matrix: [],
+      representatives: [],
+      representativeIndices: [],
+      selectionOrder: [],
+      selectionPriority: [],
+      grid: { dims: [1, 1, 1], blockSize: 1 },
+    }),
   fetchMesh: () => Promise.resolve(emptyMesh()),
   extractMesh: () => Promise.resolve(emptyMesh()),
   dispose: () => undefined,
@@ -149,7 +174,13 @@ class FakeApi implements QuizServices {
       id: "00000000-0000-4000-8000-000000000001",
       title: "Test",
       quiz: { id: "t", title: "Test quiz", description: "", questionCount: 3, maxScore: 30 },
-      settings: { attemptsAllowed: 2, timeLimitMinutes: null, dueAt: null, releasePolicy: "hold" },
+      settings: {
+        attemptsAllowed: 2,
+        timeLimitMinutes: null,
+        dueAt: null,
+        releasePolicy: "hold",
+        revealAnswers: "after_due_date",
+      },
       me: { extraTimeMinutes: 0, extraAttempts: 0, attemptsLeft: 2, attempts: this.attempt ? [this.attempt] : [] },
     };
   };

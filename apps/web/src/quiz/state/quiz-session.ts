@@ -1,27 +1,21 @@
-// One student's visit to a quiz placement (issue 6, item 3): find or start the attempt, show its questions in the
-// attempt's order, keep every change saved (AnswerSaver), follow the server's deadline with a timer that submits
-// at zero (the server enforces it too), pick up changes made elsewhere (another tab, another device, the
-// instructor's extra time) by asking the server again every POLL_MS and whenever the page comes back, and show
-// a question's data set in the rendering panel with its initial (or answered) parameters. A parameter task's
-// answer is the panel's RenderParams: every change of them is saved like any other answer.
-import {
-  sameDataset,
-  type AnswerValue,
-  type AttemptSummary,
-  type Placement,
-  type RenderMode,
-  type RenderParams,
-  type StudentQuestion,
-} from "@volumevisual/quiz-schema";
+// One student's visit to a quiz placement (ARCHITECTURE.md, "Quiz player"): find or start the attempt, show its
+// questions in the attempt's order, keep every change saved (AnswerSaver), submit at the deadline
+// (deadline-timer.ts; the server enforces it too), pick up changes made elsewhere (another tab, another device, the
+// instructor's extra time) by asking the server again (attempt-watch.ts: every POLL_MS and whenever the page comes
+// back), and show a question's data set in the rendering panel (scene-binding.ts). A parameter task's answer is the
+// panel's RenderParams: every change of them is saved like any other answer.
+import type { AnswerValue, AttemptSummary, Placement, RenderMode, StudentQuestion } from "@volumevisual/quiz-schema";
 import type { PutOutcome, StartedAttempt } from "../api/quiz-api.ts";
 import type { AnswerBackup } from "../save/answer-backup.ts";
 import { AnswerSaver } from "../save/answer-saver.ts";
 import { clockOffset, remainingMs } from "../timer/clock.ts";
-import { isAnswered, questionLabel } from "./answered.ts";
-import { initialQuizState, type QuizNotice, type QuizState, type QuizStore } from "./quiz-slice.ts";
+import { isAnswered, questionLabels } from "./answered.ts";
+import { watchAttempt, type QuizEnvironment } from "./attempt-watch.ts";
+import { DeadlineTimer } from "./deadline-timer.ts";
+import { initialQuizState, questionOf, type QuizNotice, type QuizState, type QuizStore } from "./quiz-slice.ts";
+import { SceneBinding } from "./scene-binding.ts";
 
-/** How often a running attempt asks the server what changed (deadline, answers from elsewhere, closure). */
-export const POLL_MS = 10_000;
+export { POLL_MS, type QuizEnvironment } from "./attempt-watch.ts";
 
 export interface QuizServices {
   fetchPlacement(placementId: string): Promise<Placement>;
@@ -35,13 +29,6 @@ export interface QuizServices {
     options: { keepalive: boolean },
   ): Promise<PutOutcome>;
   backup(attemptId: string): AnswerBackup;
-}
-
-export interface QuizEnvironment {
-  /** Where pagehide, online and focus arrive (window). */
-  window: Pick<Window, "addEventListener" | "removeEventListener">;
-  /** Where visibilitychange arrives (document). */
-  document: Pick<Document, "addEventListener" | "removeEventListener" | "visibilityState">;
 }
 
 const message = (err: unknown) => (err instanceof Error ? err.message : String(err));
@@ -63,26 +50,29 @@ export class QuizSession {
   private placementId = "";
   /** The question the address named when the page opened (a reload comes back to it). */
   private preferredQuestion: string | null = null;
-  private pollTimer: ReturnType<typeof setInterval> | null = null;
-  private deadlineTimer: ReturnType<typeof setTimeout> | null = null;
+  /** Stops the polls and the page's events of the attempt being taken. */
+  private stopWatching: (() => void) | null = null;
+  private readonly deadline: DeadlineTimer;
+  private readonly scene: SceneBinding;
   private noticeId = 0;
   /** Bumped by open() and close(): work begun under an older epoch drops its results. */
   private epoch = 0;
-  /** Where the student left each data set question that is not a parameter task (exploring is not an answer). */
-  private readonly sceneMemory = new Map<string, RenderParams>();
-  /** The store generation of the current question's data set, once its parameters are in. */
-  private sceneGeneration: number | null = null;
-  /** Parameters are being put in the panel from the server: not a change of the student's. */
-  private applying = false;
-  private readonly unsubscribe: () => void;
-  private readonly listeners: [target: "window" | "document", type: string, fn: () => void][] = [];
 
   constructor(
     private readonly store: QuizStore,
     private readonly services: QuizServices,
     private readonly env: QuizEnvironment = { window, document },
   ) {
-    this.unsubscribe = store.subscribe((s, prev) => this.onStoreChange(s.params, prev.params, s.load.generation));
+    this.scene = new SceneBinding(
+      store,
+      () => this.epoch,
+      (questionId, params) => this.answer(questionId, { kind: "parameter-task", params }),
+    );
+    this.deadline = new DeadlineTimer({
+      remaining: () => this.remaining(),
+      active: () => this.state.phase === "taking",
+      onDeadline: () => void this.submit("deadline"),
+    });
   }
 
   private get state(): QuizState {
@@ -201,9 +191,12 @@ export class QuizSession {
         "info",
         `Changes this device had not saved yet were put back and are being saved (${this.labels(restored)}).`,
       );
-    this.listen();
-    this.pollTimer = setInterval(() => void this.refresh(), POLL_MS);
-    this.armDeadline();
+    this.stopWatching = watchAttempt(this.env, {
+      refresh: () => void this.refresh(),
+      flush: () => void this.saver?.flush({ keepalive: true }),
+      retry: () => this.saver?.retryNow(),
+    });
+    this.deadline.arm();
     if (resumeAt) this.goTo(resumeAt.id);
   }
 
@@ -211,7 +204,7 @@ export class QuizSession {
     const question = this.question(questionId);
     if (!question || questionId === this.state.currentId) return;
     this.patch({ currentId: questionId, panelMode: question.scene?.panel === "ir" ? "ir" : "dvr" });
-    void this.showScene(question);
+    void this.scene.show(question);
   }
 
   /** The question before or after the current one in the attempt's order. */
@@ -298,17 +291,17 @@ export class QuizSession {
     const previousDeadline = this.state.view?.attempt.deadlineAt ?? null;
     this.patch({ view, answers, clockOffsetMs });
     if (view.attempt.deadlineAt !== previousDeadline) {
-      this.armDeadline();
+      this.deadline.arm();
       if (previousDeadline !== null && view.attempt.deadlineAt !== null) {
         const later = Date.parse(view.attempt.deadlineAt) > Date.parse(previousDeadline);
         this.notify("info", later ? "You were given more time." : "The time limit of this attempt has changed.");
       }
     }
     // The rendering panel follows a parameter answer saved on another device.
-    const current = this.currentQuestion();
+    const current = questionOf(this.state);
     const shown = current ? answers[current.id] : undefined;
     if (current && shown?.kind === "parameter-task" && changedHere.includes(current.id))
-      this.applySceneParams(current, shown.params);
+      this.scene.apply(current, shown.params);
   }
 
   /** The page goes away (or React unmounts it): send what is unsaved, stop timers and listeners. */
@@ -323,7 +316,7 @@ export class QuizSession {
   /** For good: also stops following the store. */
   dispose(): void {
     this.close();
-    this.unsubscribe();
+    this.scene.dispose();
   }
 
   /** The time left on the server's clock, in ms; null without a deadline. */
@@ -345,109 +338,17 @@ export class QuizSession {
     await this.refresh();
   }
 
-  private listen(): void {
-    const on = (target: "window" | "document", type: string, fn: () => void) => {
-      this.env[target].addEventListener(type, fn);
-      this.listeners.push([target, type, fn]);
-    };
-    // Leaving the page (closing the tab, navigating away, the phone locking): send everything now, in requests
-    // that outlive the page.
-    on("document", "visibilitychange", () => {
-      if (this.env.document.visibilityState === "hidden") void this.saver?.flush({ keepalive: true });
-      else void this.refresh();
-    });
-    on("window", "pagehide", () => void this.saver?.flush({ keepalive: true }));
-    on("window", "online", () => {
-      this.saver?.retryNow();
-      void this.refresh();
-    });
-    on("window", "focus", () => void this.refresh());
-  }
-
   private stopTaking(): void {
-    for (const [target, type, fn] of this.listeners.splice(0)) this.env[target].removeEventListener(type, fn);
-    if (this.pollTimer) clearInterval(this.pollTimer);
-    if (this.deadlineTimer) clearTimeout(this.deadlineTimer);
-    this.pollTimer = null;
-    this.deadlineTimer = null;
-  }
-
-  private armDeadline(): void {
-    if (this.deadlineTimer) clearTimeout(this.deadlineTimer);
-    this.deadlineTimer = null;
-    const left = this.remaining();
-    if (left === null || this.state.phase !== "taking") return;
-    // setTimeout holds at most 2^31 - 1 ms (about 24 days); a longer limit is re-armed by the polls.
-    this.deadlineTimer = setTimeout(
-      () => {
-        const now = this.remaining();
-        if (now !== null && now <= 0) void this.submit("deadline");
-        else this.armDeadline();
-      },
-      Math.min(Math.max(0, left), 2 ** 31 - 1),
-    );
+    this.stopWatching?.();
+    this.stopWatching = null;
+    this.deadline.stop();
   }
 
   private question(id: string | null): StudentQuestion | undefined {
-    return this.state.view?.quiz.questions.find((q) => q.id === id);
-  }
-
-  private currentQuestion(): StudentQuestion | undefined {
-    return this.question(this.state.currentId);
+    return questionOf(this.state, id);
   }
 
   private labels(ids: readonly string[]): string {
-    const questions = this.state.view?.quiz.questions ?? [];
-    return ids
-      .map((id) => {
-        const i = questions.findIndex((q) => q.id === id);
-        return i >= 0 ? questionLabel(questions[i]!, i) : id;
-      })
-      .join(", ");
-  }
-
-  /** Puts the question's data set in the panel with the answer's parameters, or where the question starts. */
-  private async showScene(question: StudentQuestion): Promise<void> {
-    const scene = question.scene;
-    this.sceneGeneration = null;
-    if (!scene) return;
-    const answer = this.state.answers[question.id];
-    const params =
-      answer?.kind === "parameter-task" ? answer.params : (this.sceneMemory.get(question.id) ?? scene.initial);
-    const ref = scene.dataset.variable
-      ? { id: scene.dataset.id, variable: scene.dataset.variable }
-      : { id: scene.dataset.id };
-    const epoch = this.epoch;
-    await this.store.getState().openDataset(ref, () => ({ params, viewMode: "side-by-side" }));
-    if (epoch !== this.epoch || this.state.currentId !== question.id) return;
-    const s = this.store.getState();
-    if (s.params === null) return;
-    // Reset All goes back to where the question starts, not to the data set's defaults.
-    this.store.setState({ defaults: scene.initial });
-    this.sceneGeneration = s.load.generation;
-  }
-
-  /** Shows parameters that came from the server in the panel, without saving them back as a change. */
-  private applySceneParams(question: StudentQuestion, params: RenderParams): void {
-    const s = this.store.getState();
-    if (this.sceneGeneration === null || s.load.generation !== this.sceneGeneration || !s.params) {
-      void this.showScene(question);
-      return;
-    }
-    this.applying = true;
-    try {
-      s.restoreViewState({ params, viewMode: "side-by-side" });
-    } finally {
-      this.applying = false;
-    }
-  }
-
-  private onStoreChange(params: RenderParams | null, prev: RenderParams | null, generation: number): void {
-    if (this.applying || params === prev || params === null || prev === null) return;
-    if (generation !== this.sceneGeneration) return;
-    const question = this.currentQuestion();
-    if (!question?.scene || !sameDataset(params.dataset, question.scene.dataset)) return;
-    if (question.kind === "parameter-task") this.answer(question.id, { kind: "parameter-task", params });
-    else this.sceneMemory.set(question.id, params);
+    return questionLabels(this.state.view?.quiz.questions ?? [], ids);
   }
 }

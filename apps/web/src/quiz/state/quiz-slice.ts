@@ -1,8 +1,8 @@
-// The quiz attempt's slice of the study store (STYLE.md: slices for viewer, quiz attempt, session): the attempt
+// The quiz attempt's slice of the study store (beside its viewer and dataset slices, study-store.ts): the attempt
 // as the server last described it, the answers this tab shows, where the student is, and how saving goes. The
 // study component's viewer and dataset slices beside it drive the question's rendering panel. Behaviour lives in
 // QuizSession (quiz-session.ts); this is state only, so components read it with selectors.
-import type { AnswerValue, AttemptView, Placement, RenderMode } from "@volumevisual/quiz-schema";
+import type { AnswerValue, AttemptView, Placement, RenderMode, StudentQuestion } from "@volumevisual/quiz-schema";
 import { useStore } from "zustand";
 import type { StateCreator } from "zustand/vanilla";
 import { useStudyStoreApi } from "../../study/store/context.tsx";
@@ -70,6 +70,11 @@ export const createQuizSlice: StateCreator<StudyState & QuizSlice, [], [], QuizS
 });
 
 export type QuizStore = StudyStore<QuizSlice>;
+
+/** A question of the attempt on screen by id; the current one without an id. */
+export function questionOf(state: QuizState, id: string | null = state.currentId): StudentQuestion | undefined {
+  return state.view?.quiz.questions.find((q) => q.id === id);
+}
 
 export function useQuiz<T>(selector: (state: QuizState) => T): T {
   return useStore(useStudyStoreApi() as QuizStore, (s) => selector(s.quiz));

@@ -1,4 +1,4 @@
-// The attempt's timer (issue 6, item 3): the server decides the deadline and enforces it; the player shows the
+// The attempt's timer: the server decides the deadline and enforces it; the player shows the
 // time left on the server's clock. The client's clock may be minutes off, so the player measures the offset from
 // each reply's `serverTime`, taken as the server's clock at the middle of the request (Cristian's algorithm):
 // serverNow ≈ Date.now() + offset.

@@ -2,7 +2,7 @@
 // the study set grouped medical / scientific, and the variable of a multivariate data set. Choosing navigates, so
 // the address always names what is on screen and the back button goes to the previous data set.
 import { useId } from "react";
-import { studyDatasets } from "../data/api-schemas.ts";
+import { studyDatasets } from "../data/catalogue.ts";
 import { useStudy } from "../store/context.tsx";
 import { Segmented } from "./primitives.tsx";
 

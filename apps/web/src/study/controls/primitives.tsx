@@ -1,4 +1,4 @@
-// The control panel's building blocks (issue 5, item 6): every control's accessible name is exactly its visible
+// The control panel's building blocks: every control's accessible name is exactly its visible
 // label ("X min"), each is a native input (keyboard operable as browsers make them), and each shows its value,
 // with units where it has them. Focusing or changing a control tells the pipeline strip which step it is.
 import { type ReactNode, useId } from "react";

@@ -1,4 +1,4 @@
-// What a panel says while it cannot show the current data set yet (issue 5, item 8): each part's progress in
+// What a panel says while it cannot show the current data set yet (store/load-state.ts): each part's progress in
 // words and as a bar, including the server's build of the similarity map and meshes (503 with progress), and what
 // went wrong when something did.
 import { formatBytes, formatPercent } from "../state/format.ts";

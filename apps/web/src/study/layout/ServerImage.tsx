@@ -1,4 +1,4 @@
-// Without WebGL2 (issue 5, item 8; renderer README): the server renders the panel (GET /api/render at
+// Without WebGL2 (packages/renderer/README.md, "Headless"): the server renders the panel (GET /api/render at
 // renderImageUrl, the grader's own renderer) and the page shows that picture, a moment after each change.
 import type { RenderParams } from "@volumevisual/quiz-schema";
 import { renderImageUrl } from "@volumevisual/renderer/core";
@@ -13,12 +13,8 @@ export function ServerImage(props: {
   height: number;
   alt: string;
 }) {
-  const clamp = (n: number) => Math.max(16, Math.min(1024, Math.round(n)));
-  const url = renderImageUrl(props.params, {
-    mode: props.mode,
-    width: clamp(props.width),
-    height: clamp(props.height),
-  });
+  // renderImageUrl keeps to the server's budget (fewer pixels, scaled up by the page; a capped sampling rate).
+  const url = renderImageUrl(props.params, { mode: props.mode, width: props.width, height: props.height });
   const [shown, setShown] = useState(url);
   const [state, setState] = useState<"loading" | "ready" | "error">("loading");
   useEffect(() => {

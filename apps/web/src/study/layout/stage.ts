@@ -1,6 +1,6 @@
 // The render stage: ONE viewer (one WebGL2 context, the renderer's createViewer) behind every panel, the camera
-// controller shared by the panels, and the store subscription that feeds the viewer (STYLE.md: the renderer
-// subscribes outside React and renders on demand). React components only attach elements to it.
+// controller shared by the panels, and the store subscription that feeds the viewer (the renderer subscribes
+// outside React and renders on demand: ARCHITECTURE.md, "Rendering"). React components only attach elements to it.
 import { DEFAULT_VIEW, type View } from "@volumevisual/quiz-schema";
 import {
   type CameraController,
@@ -187,7 +187,7 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
   };
 }
 
-/** A panel's image as a PNG file download (issue 5, item 7: "Save image" of either panel). */
+/** A panel's image as a PNG file download ("Save image" of either panel). */
 export async function downloadPng(image: ImageData, fileName: string): Promise<void> {
   const c = document.createElement("canvas");
   c.width = image.width;

@@ -1,4 +1,4 @@
-// The pipeline strip under each panel (issue 5, item 10): the technique's steps, the one the control being
+// The pipeline strip under each panel (state/pipeline.ts): the technique's steps, the one the control being
 // changed belongs to highlighted, and one line on what that step does with it.
 import { Fragment } from "react";
 import { useStudy } from "../store/context.tsx";

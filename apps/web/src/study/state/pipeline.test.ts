@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { PIPELINE_STEPS, pipelineFocus, stepIndex, type ControlId } from "./pipeline.ts";
+import { PIPELINE_STEPS, pipelineFocus, type ControlId } from "./pipeline.ts";
 
 const CONTROLS: ControlId[] = [
   "dataset",
@@ -36,7 +36,8 @@ describe("pipeline focus", () => {
       for (const technique of ["dvr", "ir"] as const) {
         const f = focus[technique];
         if (!f) continue;
-        expect(stepIndex(technique, f.step), `${control} ${technique}`).toBeGreaterThanOrEqual(0);
+        const steps = (PIPELINE_STEPS[technique] as readonly { id: string }[]).map((s) => s.id);
+        expect(steps, `${control} ${technique}`).toContain(f.step);
         expect(f.explanation).not.toMatch(/\n/);
         expect(f.explanation.length).toBeLessThan(120);
       }

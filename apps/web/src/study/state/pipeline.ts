@@ -1,4 +1,4 @@
-// The visualization pipeline made visible (issue 5, item 10; the paper's reviewer in section 5.4 asked for it):
+// The visualization pipeline made visible (the paper's reviewer in section 5.4 asked for it):
 // each technique's steps, and which step the control being changed belongs to, with one line on what that step
 // does with it. Pure data, so the strip, the tour and the tests share it.
 import type { ViewMode } from "./url-state.ts";
@@ -142,9 +142,4 @@ export function pipelineFocus(control: ControlId, viewMode: ViewMode = "side-by-
       },
     };
   return entry;
-}
-
-/** The step's position in its pipeline (0-based), for drawing the strip. */
-export function stepIndex(technique: Technique, step: PipelineStep): number {
-  return (PIPELINE_STEPS[technique] as readonly { id: string }[]).findIndex((s) => s.id === step);
 }

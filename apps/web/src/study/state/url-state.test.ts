@@ -1,6 +1,6 @@
 import { defaultRenderParams, type RenderParams } from "@volumevisual/quiz-schema";
 import { describe, expect, it } from "vitest";
-import { decodeViewState, encodeViewState, hasViewState, linkVariable } from "./url-state.ts";
+import { decodeViewState, encodeViewState, linkVariable } from "./url-state.ts";
 
 const defaults: RenderParams = defaultRenderParams({
   dataset: { id: "climate", variable: "salt" },
@@ -65,7 +65,6 @@ describe("view state in the URL", () => {
   });
 
   it("opens the defaults when the link has no view state", () => {
-    expect(hasViewState("")).toBe(false);
     expect(decodeViewState("?var=salt", defaults)).toEqual({
       params: defaults,
       viewMode: "side-by-side",

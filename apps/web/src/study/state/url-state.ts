@@ -1,4 +1,4 @@
-// The whole view state in the address (issue 5, item 7): a shared link restores exactly the same view. The query
+// The whole view state in the address: a shared link restores exactly the same view. The query
 // is readable and every number is written in its shortest exact form (String(x) round-trips a double), so the
 // decoded state equals the encoded one and the panels draw the same pixels. Each part is validated with the
 // RenderParams schemas; a part that does not parse keeps the data set's default and is reported, never fatal.
@@ -31,9 +31,6 @@ export function linkVariable(search: string): string | null {
   const v = new URLSearchParams(search).get("var");
   return v && /^[a-z0-9]+(-[a-z0-9]+)*$/.test(v) ? v : null;
 }
-
-/** Whether the query carries a view state at all (a bare /study/<id> opens the defaults). */
-export const hasViewState = (search: string) => new URLSearchParams(search).has("v");
 
 const num = (x: number) => String(x);
 const joinNums = (xs: readonly number[]) => xs.map(num).join(",");

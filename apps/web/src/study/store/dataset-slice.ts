@@ -1,19 +1,19 @@
 // The dataset slice: the catalogue, the data set on screen, its volume, histogram, similarity map and isosurface,
 // and how far each has loaded. Opening a data set drops everything of the previous one at once (the panels go
-// blank, never stale) and ignores any late answer for it (issue 5, item 8). The isosurface follows the isovalue:
+// blank, never stale) and ignores any late answer for it. The isosurface follows the isovalue:
 // a prebuilt representative mesh when it is small, else marching cubes in a worker on the loaded volume.
-import type { RenderParams } from "@volumevisual/quiz-schema";
+import type {
+  DatasetRepresentative,
+  DatasetSimilarity,
+  DatasetStats,
+  DatasetVariableView,
+  DatasetView,
+  RenderParams,
+} from "@volumevisual/quiz-schema";
 import type { IsoMesh } from "@volumevisual/renderer";
 import type { Volume } from "@volumevisual/volume";
 import type { StateCreator, StoreApi } from "zustand/vanilla";
-import {
-  type DatasetView,
-  type Representative,
-  type Similarity,
-  type Stats,
-  type VariableView,
-  variableOf,
-} from "../data/api-schemas.ts";
+import { variableOf } from "../data/catalogue.ts";
 import type { DatasetDeps } from "../data/dataset-deps.ts";
 import { MeshCache, PREBUILT_MESH_MAX_BYTES } from "../data/mesh-cache.ts";
 import type { ViewState } from "../state/url-state.ts";
@@ -36,10 +36,10 @@ export interface DatasetSlice {
   catalogue: CatalogueState;
   /** The data set and variable on screen or being loaded. */
   dataset: DatasetView | null;
-  variable: VariableView | null;
+  variable: DatasetVariableView | null;
   volume: Volume | null;
-  stats: Stats | null;
-  similarity: Similarity | null;
+  stats: DatasetStats | null;
+  similarity: DatasetSimilarity | null;
   /** The isosurface for `load.mesh.isovalue`; null while none belongs to the current data set. */
   mesh: IsoMesh | null;
   load: LoadState;
@@ -75,7 +75,7 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
       return true;
     };
 
-    const representatives = (): Representative[] => {
+    const representatives = (): DatasetRepresentative[] => {
       const b = get().variable?.build;
       return b && b.state === "built" ? b.representatives : [];
     };
@@ -135,7 +135,12 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
       if (s.params && s.params.isovalue !== prev.params?.isovalue && s.load.params === "ready") void ensureMesh();
     });
 
-    async function loadDerived(generation: number, dataset: DatasetView, variable: VariableView, signal: AbortSignal) {
+    async function loadDerived(
+      generation: number,
+      dataset: DatasetView,
+      variable: DatasetVariableView,
+      signal: AbortSignal,
+    ) {
       const building = variable.build.state !== "built";
       patchLoad(generation, () => ({
         derived: { status: building ? "building" : "loading", stage: null, fraction: null, message: null },

@@ -1,4 +1,4 @@
-// What the loading of a data set looks like to people (issue 5, item 8): each part's progress, and whether the
+// What the loading of a data set looks like to people: each part's progress, and whether the
 // panels show the current data set completely. Pure, so the overlay, the status line and the tests agree.
 import type { ByteProgress } from "../data/http.ts";
 

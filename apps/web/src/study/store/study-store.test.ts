@@ -1,8 +1,13 @@
-import { defaultRenderParams, type RenderParams } from "@volumevisual/quiz-schema";
+import {
+  defaultRenderParams,
+  type DatasetRepresentative,
+  type DatasetVariableView,
+  type DatasetView,
+  type RenderParams,
+} from "@volumevisual/quiz-schema";
 import type { IsoMesh } from "@volumevisual/renderer";
 import { createVolume, type Volume } from "@volumevisual/volume";
 import { describe, expect, it } from "vitest";
-import type { DatasetView, Representative, VariableView } from "../data/api-schemas.ts";
 import type { DatasetDeps } from "../data/dataset-deps.ts";
 import { isSettled } from "./load-state.ts";
 import { createStudyStore } from "./study-store.ts";
@@ -23,7 +28,7 @@ function deferred<T>(): Deferred<T> {
 }
 const tick = () => new Promise((r) => setTimeout(r, 0));
 
-function variable(id: string, reps: Representative[]): VariableView {
+function variable(id: string, reps: DatasetRepresentative[]): DatasetVariableView {
   const params = defaultRenderParams({ dataset: { id }, valueRange: [0, 255] });
   return {
     id: "value",
@@ -45,7 +50,7 @@ function variable(id: string, reps: Representative[]): VariableView {
     build: { state: "built", builtAt: "", isovalues: 128, representatives: reps },
   };
 }
-const rep = (isovalue: number, bytes = 1000): Representative => ({
+const rep = (isovalue: number, bytes = 1000): DatasetRepresentative => ({
   isovalue,
   rank: 1,
   vertices: 3,
@@ -53,7 +58,7 @@ const rep = (isovalue: number, bytes = 1000): Representative => ({
   bytes,
   url: `mesh/${isovalue}`,
 });
-function dataset(id: string, reps: Representative[]): DatasetView {
+function dataset(id: string, reps: DatasetRepresentative[]): DatasetView {
   return {
     id,
     title: id,
@@ -67,6 +72,7 @@ function dataset(id: string, reps: Representative[]): DatasetView {
     credit: { acknowledgement: "a", license: "l", source: "s" },
     paper: null,
     notes: [],
+    defaults: variable(id, reps).defaults,
     url: `/api/datasets/${id}`,
     variables: [variable(id, reps)],
   };

@@ -1,5 +1,5 @@
-// The study component's store (STYLE.md "State and data flow"): one zustand vanilla store made of slices, a React
-// hook on top, and the renderer subscribing outside React. The quiz player joins its own slice:
+// The study component's store (ARCHITECTURE.md, "The study component"): one zustand vanilla store made of slices, a
+// React hook on top, and the renderer subscribing outside React. The quiz player joins its own slice:
 //   const store = createStudyStore({ deps, extra: createQuizSlice });   // StudyStore<QuizSlice>
 import { createStore, type StateCreator, type StoreApi } from "zustand/vanilla";
 import type { DatasetDeps } from "../data/dataset-deps.ts";

@@ -1,4 +1,4 @@
-// The onboarding tour (issue 5, item 5; survey S6): one step per part of the study component, in the order a
+// The onboarding tour (the paper's survey, S6): one step per part of the study component, in the order a
 // newcomer meets them. Targets are `data-tour` attributes; a step inside a folded group unfolds it first.
 import type { ControlGroupId } from "../store/ui-slice.ts";
 

@@ -1,5 +1,5 @@
-// How the color picker and the editor share one selection (issue 5, item 3: "the color picker sets the color of the
-// selected control point"). A selected color stop is recolored. A selected opacity point has no color of its own:
+// How the color picker and the editor share one selection: the color picker sets the color of the selected
+// control point. A selected color stop is recolored. A selected opacity point has no color of its own:
 // picking a color puts a color stop at its value (or recolors the one already there), so either kind of point can
 // be given a color and the picker never sits idle while a point is selected.
 import type { HexColor, TransferFunction } from "@volumevisual/quiz-schema";

@@ -1,6 +1,7 @@
 // Numbers as a student reads them: data values with as many decimals as the data range calls for (a thousandth of
-// the range is resolvable), opacities with two or three.
+// the range is resolvable), opacities with two or three; and back, as the editor's number fields read them.
 import { format, precisionFixed } from "d3";
+import type { EntryParse } from "../../../lib/dom/commit-entry.ts";
 import type { DataRange } from "../../../lib/transfer-function/normalize.ts";
 
 const exponent = format(".3~e");
@@ -20,4 +21,11 @@ export function formatDataValue(value: number, [min, max]: DataRange): string {
 /** An opacity: 0.35, 0.005, 1. */
 export function formatOpacity(opacity: number): string {
   return String(Math.round(opacity * 1000) / 1000);
+}
+
+/** A typed number field: any finite number, its canonical text String(n) (".5" is "0.5"). */
+export function parseNumberEntry(label: string, text: string): EntryParse<number> {
+  const trimmed = text.trim();
+  const n = Number(trimmed);
+  return trimmed === "" || !Number.isFinite(n) ? { error: `${label}: enter a number` } : { value: n, text: String(n) };
 }
