@@ -38,12 +38,19 @@ export interface ScoreWrite {
   gradedById: string | null;
   /** The grader's images; left out, the stored ones stay. */
   images?: StoredImages | null;
+  /** Free points a person adds or takes on top of criteria or rubric items (already included in `points`); left
+   * out, the stored adjustment stays. */
+  adjustment?: number;
+  /** The person who reviewed this score (kept or changed it); left out, the stored review stays. */
+  reviewedById?: string | null;
 }
 
 export interface ScoreChangeNote {
   source: ScoreSource;
   byUserId?: string | null;
   regradeId?: string | null;
+  /** The student's regrade request this change resolves. */
+  regradeRequestId?: string | null;
   reason: string;
 }
 
@@ -59,11 +66,13 @@ export async function writeScore(
 ): Promise<void> {
   const where = { attemptId_questionId: { attemptId: key.attemptId, questionId: key.questionId } };
   const before = await tx.questionScore.findUnique({ where, select: { status: true, points: true } });
-  const { images, ...rest } = next;
+  const { images, reviewedById, ...rest } = next;
+  const now = new Date();
   const data = {
     ...rest,
-    gradedAt: new Date(),
+    gradedAt: now,
     ...(images !== undefined && { images: images ?? Prisma.DbNull }),
+    ...(reviewedById !== undefined && { reviewedById, reviewedAt: reviewedById ? now : null }),
   };
   await tx.questionScore.upsert({
     where,
@@ -78,6 +87,7 @@ export async function writeScore(
       source: note.source,
       byUserId: note.byUserId ?? null,
       regradeId: note.regradeId ?? null,
+      regradeRequestId: note.regradeRequestId ?? null,
       oldStatus: before?.status ?? null,
       newStatus: next.status,
       oldPoints: before?.points ?? null,

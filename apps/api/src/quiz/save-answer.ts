@@ -6,7 +6,8 @@
 // The share lock waits at most the save's lock timeout (DB_SAVE_LOCK_TIMEOUT_MS) behind a transaction that holds the
 // attempt: set_config(..., true) sets lock_timeout for this statement's own transaction, and the filter that calls it
 // runs before the row is locked. Past it, Postgres cancels the statement and the client gets 503 with Retry-After
-// (db/unavailable.ts) instead of a request that hangs.
+// (db/unavailable.ts) instead of a request that hangs. The same statement appends the saved version to
+// "AnswerRevision", so staff can step through every version that was acknowledged, and no other.
 import { answerProblem, type SaveAnswerRequest, type SavedAnswer } from "@volumevisual/quiz-schema";
 import type { Auth } from "../auth/session.ts";
 import { saveLockTimeoutMs, sql, type Db } from "../db/client.ts";
@@ -73,7 +74,11 @@ export async function saveAnswer(
          SET version = EXCLUDED.version, value = EXCLUDED.value, "savedAt" = EXCLUDED."savedAt",
              "schemaVersion" = EXCLUDED."schemaVersion"
          WHERE "Answer".version < EXCLUDED.version
-       RETURNING version, "savedAt"
+       RETURNING "attemptId", "questionId", version, "schemaVersion", value, "savedAt"
+     ), revision AS (
+       INSERT INTO "AnswerRevision" ("attemptId", "questionId", version, "schemaVersion", value, "savedAt")
+       SELECT "attemptId", "questionId", version, "schemaVersion", value, "savedAt" FROM saved
+       ON CONFLICT DO NOTHING
      )
      SELECT (SELECT count(*) FROM open)::int AS open, saved.version, saved."savedAt"
      FROM (SELECT 1) AS one LEFT JOIN saved ON true`,
