@@ -9,9 +9,9 @@ ALTER TABLE "ResourceLink" ADD COLUMN     "gradingSalt" TEXT NOT NULL DEFAULT (g
 
 -- AlterTable
 ALTER TABLE "QuestionScore" ADD COLUMN     "adjustment" DOUBLE PRECISION NOT NULL DEFAULT 0,
-ADD COLUMN     "releasedAt" TIMESTAMPTZ(3),
+ADD COLUMN     "reviewedById" UUID,
 ADD COLUMN     "reviewedAt" TIMESTAMPTZ(3),
-ADD COLUMN     "reviewedById" UUID;
+ADD COLUMN     "releasedAt" TIMESTAMPTZ(3);
 
 -- AlterTable
 ALTER TABLE "ScoreChange" ADD COLUMN     "regradeRequestId" UUID;
