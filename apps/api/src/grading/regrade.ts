@@ -11,7 +11,7 @@ import {
   type Question,
   type Regrade,
   type RegradeList,
-  type RegradeRequest,
+  type NewRegrade,
 } from "@volumevisual/quiz-schema";
 import { z } from "zod";
 import type { Auth } from "../auth/session.ts";
@@ -59,7 +59,7 @@ export async function createRegrade(
   db: Db,
   auth: Auth,
   placement: { id: string; quizId: string },
-  request: RegradeRequest,
+  request: NewRegrade,
 ): Promise<string> {
   const versionId = request.quizVersionId ?? (await currentQuizVersionId(db, placement.quizId));
   const versionRow = await db.quizVersion.findUnique({ where: { id: versionId }, select: { quizId: true } });

@@ -6,6 +6,7 @@ import type { Accommodation, StaffAttempt } from "@volumevisual/quiz-schema";
 import { type FormEvent, useEffect, useMemo, useState } from "react";
 import { deleteAccommodation, fetchRosterStudents, putAccommodation } from "../quiz/api/quiz-api.ts";
 import { formatInstant, formatMinutes } from "../quiz/intro/format-settings.ts";
+import { TableHead } from "../lib/dom/TableHead.tsx";
 
 interface Student {
   userId: string;
@@ -109,18 +110,7 @@ export function AccommodationsSection(props: {
         <p className="vv-muted">No student has an accommodation.</p>
       ) : (
         <table className="vv-admin__table">
-          <thead>
-            <tr>
-              <th scope="col">Student</th>
-              <th scope="col">Extra time</th>
-              <th scope="col">Extra attempts</th>
-              <th scope="col">Note</th>
-              <th scope="col">Running attempt ends</th>
-              <th scope="col">
-                <span className="vv-visually-hidden">Actions</span>
-              </th>
-            </tr>
-          </thead>
+          <TableHead columns={["Student", "Extra time", "Extra attempts", "Note", "Running attempt ends"]} actions />
           <tbody>
             {props.accommodations.map((a) => {
               const r = running(a.userId);

@@ -8,6 +8,7 @@ import { formatPoints } from "../lib/format/numbers.ts";
 import { formatInstant } from "../quiz/intro/format-settings.ts";
 import { AttemptGrader } from "./AttemptGrader.tsx";
 import { gradingText, statusText } from "./attempt-status.ts";
+import { TableHead } from "../lib/dom/TableHead.tsx";
 
 const when = (iso: string | null) => (iso ? formatInstant(iso) : "—");
 
@@ -64,21 +65,10 @@ export function AttemptsSection(props: {
           </p>
           <div className="vv-admin__scroll">
             <table className="vv-admin__table">
-              <thead>
-                <tr>
-                  <th scope="col">Student</th>
-                  <th scope="col">Attempt</th>
-                  <th scope="col">Status</th>
-                  <th scope="col">Started</th>
-                  <th scope="col">Deadline</th>
-                  <th scope="col">Submitted</th>
-                  <th scope="col">Grading</th>
-                  <th scope="col">Score</th>
-                  <th scope="col">
-                    <span className="vv-visually-hidden">Actions</span>
-                  </th>
-                </tr>
-              </thead>
+              <TableHead
+                columns={["Student", "Attempt", "Status", "Started", "Deadline", "Submitted", "Grading", "Score"]}
+                actions
+              />
               <tbody>
                 {props.attempts.map((a) => (
                   <tr key={a.id} data-attempt={a.id} aria-current={a.id === open ? "true" : undefined}>

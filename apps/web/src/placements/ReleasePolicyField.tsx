@@ -2,7 +2,7 @@
 // release them, or as soon as an attempt is fully graded (the automatic grader's and choice scores then reach the
 // student and the LMS without anyone pressing Release; an answer that needs a person still waits for one).
 import type { ReleasePolicy } from "@volumevisual/quiz-schema";
-import { useId } from "react";
+import { ChoiceField } from "./ChoiceField.tsx";
 
 const CHOICES: [ReleasePolicy, string][] = [
   ["hold", "When staff release them (default)"],
@@ -14,22 +14,5 @@ export function ReleasePolicyField(props: {
   onChange: (v: ReleasePolicy) => void;
   disabled: boolean;
 }) {
-  const name = useId();
-  return (
-    <fieldset className="vv-admin__field" disabled={props.disabled}>
-      <legend>Release scores</legend>
-      {CHOICES.map(([value, label]) => (
-        <label key={value} className="vv-admin__choice">
-          <input
-            type="radio"
-            name={name}
-            value={value}
-            checked={props.value === value}
-            onChange={() => props.onChange(value)}
-          />
-          {label}
-        </label>
-      ))}
-    </fieldset>
-  );
+  return <ChoiceField legend="Release scores" choices={CHOICES} {...props} />;
 }

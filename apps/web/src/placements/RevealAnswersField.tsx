@@ -3,7 +3,7 @@
 // default; with no due date, after their last attempt). Never while an attempt of theirs is running, so releasing
 // attempt 1 does not hand over the key to attempt 2. A quiz file that says it never reveals its answers keeps them.
 import type { RevealAnswers } from "@volumevisual/quiz-schema";
-import { useId } from "react";
+import { ChoiceField } from "./ChoiceField.tsx";
 
 const CHOICES: [RevealAnswers, string][] = [
   ["after_due_date", "After the due date (default; with no due date, after the student's last attempt)"],
@@ -18,32 +18,14 @@ export function RevealAnswersField(props: {
   /** The quiz file says its answers are never shown (`revealAnswersAfterRelease: false`). */
   quizNeverReveals: boolean;
 }) {
-  const name = useId();
-  const noteId = useId();
   return (
-    <fieldset
-      className="vv-admin__field"
+    <ChoiceField
+      legend="Show correct answers with released scores"
+      choices={CHOICES}
+      value={props.quizNeverReveals ? "never" : props.value}
+      onChange={props.onChange}
       disabled={props.disabled || props.quizNeverReveals}
-      aria-describedby={props.quizNeverReveals ? noteId : undefined}
-    >
-      <legend>Show correct answers with released scores</legend>
-      {CHOICES.map(([value, label]) => (
-        <label key={value} className="vv-admin__choice">
-          <input
-            type="radio"
-            name={name}
-            value={value}
-            checked={(props.quizNeverReveals ? "never" : props.value) === value}
-            onChange={() => props.onChange(value)}
-          />
-          {label}
-        </label>
-      ))}
-      {props.quizNeverReveals && (
-        <p id={noteId} className="vv-muted">
-          This quiz never shows its correct answers (its file says so).
-        </p>
-      )}
-    </fieldset>
+      note={props.quizNeverReveals ? "This quiz never shows its correct answers (its file says so)." : undefined}
+    />
   );
 }

@@ -5,6 +5,7 @@ import type { GradingStatus } from "@volumevisual/quiz-schema";
 import { useState } from "react";
 import { retryGradingJob, retryPlacementGrading } from "../../quiz/api/quiz-api.ts";
 import { failureWords, triesText } from "./failure-words.ts";
+import { TableHead } from "../../lib/dom/TableHead.tsx";
 
 export function FailedJobs(props: {
   placementId: string;
@@ -53,18 +54,7 @@ export function FailedJobs(props: {
       )}
       <div className="vv-admin__scroll">
         <table className="vv-admin__table">
-          <thead>
-            <tr>
-              <th scope="col">Student</th>
-              <th scope="col">Question</th>
-              <th scope="col">Why</th>
-              <th scope="col">Detail</th>
-              <th scope="col">Tries</th>
-              <th scope="col">
-                <span className="vv-visually-hidden">Actions</span>
-              </th>
-            </tr>
-          </thead>
+          <TableHead columns={["Student", "Question", "Why", "Detail", "Tries"]} actions />
           <tbody>
             {props.jobs.map((f) => (
               <tr key={f.job.id} data-job={f.job.id} data-attempt={f.attemptId}>

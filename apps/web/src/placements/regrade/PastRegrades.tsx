@@ -3,6 +3,7 @@
 import type { RegradeList } from "@volumevisual/quiz-schema";
 import { formatInstant } from "../../quiz/intro/format-settings.ts";
 import { regradeCountsText, regradeStateWords } from "./regrade-words.ts";
+import { TableHead } from "../../lib/dom/TableHead.tsx";
 
 export function PastRegrades(props: {
   regrades: RegradeList["regrades"];
@@ -16,18 +17,7 @@ export function PastRegrades(props: {
     <div className="vv-admin__scroll">
       <table className="vv-admin__table">
         <caption className="vv-visually-hidden">Regrades of this placement</caption>
-        <thead>
-          <tr>
-            <th scope="col">Asked for</th>
-            <th scope="col">Question</th>
-            <th scope="col">Reason</th>
-            <th scope="col">State</th>
-            <th scope="col">Answers</th>
-            <th scope="col">
-              <span className="vv-visually-hidden">Actions</span>
-            </th>
-          </tr>
-        </thead>
+        <TableHead columns={["Asked for", "Question", "Reason", "State", "Answers"]} actions />
         <tbody>
           {newestFirst.map((r) => (
             <tr key={r.id} data-regrade={r.id} aria-current={r.id === props.openId ? "true" : undefined}>

@@ -11,7 +11,7 @@ import {
   QuestionScoreSchema,
   QuizSchema,
   RegradeListSchema,
-  RegradeRequestSchema,
+  NewRegradeSchema,
   RegradeSchema,
   ReleaseResultSchema,
   RetryResultSchema,
@@ -28,6 +28,7 @@ import {
 } from "@volumevisual/quiz-schema";
 import { z } from "zod";
 import { errorOf, HttpError } from "../../lib/http/http-error.ts";
+import { callJsonWithStatus } from "../../lib/http/call-json.ts";
 
 /** Only what the settings page reads of /api/roster (apps/api routes/lti-api.ts). */
 const RosterStudentsSchema = z.object({
@@ -40,23 +41,6 @@ export { HttpError };
 
 const enc = encodeURIComponent;
 
-async function call<S extends z.ZodType>(
-  schema: S,
-  method: string,
-  url: string,
-  body?: unknown,
-  signal?: AbortSignal,
-): Promise<{ status: number; body: z.output<S> }> {
-  const res = await fetch(url, {
-    method,
-    credentials: "same-origin",
-    ...(body !== undefined && { headers: { "content-type": "application/json" }, body: JSON.stringify(body) }),
-    ...(signal && { signal }),
-  });
-  if (!res.ok) throw await errorOf(res);
-  return { status: res.status, body: schema.parse(res.status === 204 ? null : await res.json()) };
-}
-
 export interface StartedAttempt {
   view: AttemptView;
   /** true when this call started it (201), false when it resumed the one running (200). */
@@ -68,21 +52,31 @@ export interface StartedAttempt {
 
 export async function startAttempt(placementId: string): Promise<StartedAttempt> {
   const sentAt = Date.now();
-  const { status, body } = await call(AttemptViewSchema, "POST", `/api/placements/${enc(placementId)}/attempts`);
+  const { status, body } = await callJsonWithStatus(
+    AttemptViewSchema,
+    "POST",
+    `/api/placements/${enc(placementId)}/attempts`,
+  );
   return { view: body, created: status === 201, sentAt, receivedAt: Date.now() };
 }
 
 export async function fetchAttempt(attemptId: string, signal?: AbortSignal): Promise<StartedAttempt> {
   const sentAt = Date.now();
-  const { body } = await call(AttemptViewSchema, "GET", `/api/attempts/${enc(attemptId)}`, undefined, signal);
+  const { body } = await callJsonWithStatus(
+    AttemptViewSchema,
+    "GET",
+    `/api/attempts/${enc(attemptId)}`,
+    undefined,
+    signal,
+  );
   return { view: body, created: false, sentAt, receivedAt: Date.now() };
 }
 
 export const submitAttempt = async (attemptId: string) =>
-  (await call(AttemptSummarySchema, "POST", `/api/attempts/${enc(attemptId)}/submit`)).body;
+  (await callJsonWithStatus(AttemptSummarySchema, "POST", `/api/attempts/${enc(attemptId)}/submit`)).body;
 
 export const fetchPlacement = async (placementId: string, signal?: AbortSignal) =>
-  (await call(PlacementSchema, "GET", `/api/placements/${enc(placementId)}`, undefined, signal)).body;
+  (await callJsonWithStatus(PlacementSchema, "GET", `/api/placements/${enc(placementId)}`, undefined, signal)).body;
 
 /** What one save came to; the saver (save/answer-saver.ts) decides what to do about each. */
 export type PutOutcome =
@@ -144,15 +138,21 @@ export const figureImageUrl = (attemptId: string, questionId: string, figureId: 
 // Staff: settings, accommodations, attempts, scores, release.
 
 export const putPlacementSettings = async (placementId: string, overrides: PlacementOverrides) =>
-  (await call(PlacementSchema, "PUT", `/api/placements/${enc(placementId)}/settings`, overrides)).body;
+  (await callJsonWithStatus(PlacementSchema, "PUT", `/api/placements/${enc(placementId)}/settings`, overrides)).body;
 
 export const fetchAccommodations = async (placementId: string) =>
-  (await call(AccommodationListSchema, "GET", `/api/placements/${enc(placementId)}/accommodations`)).body
+  (await callJsonWithStatus(AccommodationListSchema, "GET", `/api/placements/${enc(placementId)}/accommodations`)).body
     .accommodations;
 
 export const putAccommodation = async (placementId: string, userId: string, input: AccommodationInput) =>
-  (await call(AccommodationSchema, "PUT", `/api/placements/${enc(placementId)}/accommodations/${enc(userId)}`, input))
-    .body;
+  (
+    await callJsonWithStatus(
+      AccommodationSchema,
+      "PUT",
+      `/api/placements/${enc(placementId)}/accommodations/${enc(userId)}`,
+      input,
+    )
+  ).body;
 
 export async function deleteAccommodation(placementId: string, userId: string): Promise<void> {
   const res = await fetch(`/api/placements/${enc(placementId)}/accommodations/${enc(userId)}`, {
@@ -163,20 +163,29 @@ export async function deleteAccommodation(placementId: string, userId: string): 
 }
 
 export const fetchStaffAttempts = async (placementId: string) =>
-  (await call(StaffAttemptListSchema, "GET", `/api/placements/${enc(placementId)}/attempts`)).body.attempts;
+  (await callJsonWithStatus(StaffAttemptListSchema, "GET", `/api/placements/${enc(placementId)}/attempts`)).body
+    .attempts;
 
 export const fetchAttemptReview = async (attemptId: string, signal?: AbortSignal) =>
-  (await call(StaffAttemptViewSchema, "GET", `/api/attempts/${enc(attemptId)}/review`, undefined, signal)).body;
+  (await callJsonWithStatus(StaffAttemptViewSchema, "GET", `/api/attempts/${enc(attemptId)}/review`, undefined, signal))
+    .body;
 
 export const putScore = async (attemptId: string, questionId: string, input: ScoreInput) =>
-  (await call(QuestionScoreSchema, "PUT", `/api/attempts/${enc(attemptId)}/scores/${enc(questionId)}`, input)).body;
+  (
+    await callJsonWithStatus(
+      QuestionScoreSchema,
+      "PUT",
+      `/api/attempts/${enc(attemptId)}/scores/${enc(questionId)}`,
+      input,
+    )
+  ).body;
 
 export const releaseAttempt = async (attemptId: string) =>
-  (await call(ReleaseResultSchema, "POST", `/api/attempts/${enc(attemptId)}/release`)).body;
+  (await callJsonWithStatus(ReleaseResultSchema, "POST", `/api/attempts/${enc(attemptId)}/release`)).body;
 
 export const releasePlacement = async (placementId: string, attemptIds?: string[]) =>
   (
-    await call(
+    await callJsonWithStatus(
       ReleaseResultSchema,
       "POST",
       `/api/placements/${enc(placementId)}/release`,
@@ -187,46 +196,70 @@ export const releasePlacement = async (placementId: string, attemptIds?: string[
 export const closeAttempt = submitAttempt;
 
 export const fetchQuizForStaff = async (placementId: string) =>
-  (await call(QuizSchema, "GET", `/api/placements/${enc(placementId)}/quiz`)).body;
+  (await callJsonWithStatus(QuizSchema, "GET", `/api/placements/${enc(placementId)}/quiz`)).body;
 
 // Staff: the automatic grader (apps/api routes/grading.ts).
 
 const placementBase = (placementId: string) => `/api/placements/${enc(placementId)}`;
 
 export const fetchGradingStatus = async (placementId: string, signal?: AbortSignal) =>
-  (await call(GradingStatusSchema, "GET", `${placementBase(placementId)}/grading`, undefined, signal)).body;
+  (await callJsonWithStatus(GradingStatusSchema, "GET", `${placementBase(placementId)}/grading`, undefined, signal))
+    .body;
 
 /** Every failed grading job of the placement, queued again. */
 export const retryPlacementGrading = async (placementId: string) =>
-  (await call(RetryResultSchema, "POST", `${placementBase(placementId)}/grading/retry`)).body;
+  (await callJsonWithStatus(RetryResultSchema, "POST", `${placementBase(placementId)}/grading/retry`)).body;
 
 export const retryGradingJob = async (jobId: string) =>
-  (await call(RetryResultSchema, "POST", `/api/grading-jobs/${enc(jobId)}/retry`)).body;
+  (await callJsonWithStatus(RetryResultSchema, "POST", `/api/grading-jobs/${enc(jobId)}/retry`)).body;
 
 export const fetchScoreHistory = async (attemptId: string, questionId: string, signal?: AbortSignal) =>
-  (await call(ScoreHistorySchema, "GET", `${attemptBase(attemptId, questionId)}/history`, undefined, signal)).body
-    .changes;
+  (
+    await callJsonWithStatus(
+      ScoreHistorySchema,
+      "GET",
+      `${attemptBase(attemptId, questionId)}/history`,
+      undefined,
+      signal,
+    )
+  ).body.changes;
 
 export const fetchRegrades = async (placementId: string, signal?: AbortSignal) =>
-  (await call(RegradeListSchema, "GET", `${placementBase(placementId)}/regrades`, undefined, signal)).body;
+  (await callJsonWithStatus(RegradeListSchema, "GET", `${placementBase(placementId)}/regrades`, undefined, signal))
+    .body;
 
 /** A regrade's preview (201); nothing changes until it is applied. */
-export const createRegrade = async (placementId: string, request: z.input<typeof RegradeRequestSchema>) =>
-  (await call(RegradeSchema, "POST", `${placementBase(placementId)}/regrades`, RegradeRequestSchema.parse(request)))
-    .body;
+export const createRegrade = async (placementId: string, request: z.input<typeof NewRegradeSchema>) =>
+  (
+    await callJsonWithStatus(
+      RegradeSchema,
+      "POST",
+      `${placementBase(placementId)}/regrades`,
+      NewRegradeSchema.parse(request),
+    )
+  ).body;
 
 export const fetchRegrade = async (placementId: string, regradeId: string, signal?: AbortSignal) =>
-  (await call(RegradeSchema, "GET", `${placementBase(placementId)}/regrades/${enc(regradeId)}`, undefined, signal))
-    .body;
+  (
+    await callJsonWithStatus(
+      RegradeSchema,
+      "GET",
+      `${placementBase(placementId)}/regrades/${enc(regradeId)}`,
+      undefined,
+      signal,
+    )
+  ).body;
 
 /** Instructors only; a 409 when the preview is not ready (or was applied or cancelled meanwhile). */
 export const applyRegrade = async (placementId: string, regradeId: string) =>
-  (await call(RegradeSchema, "POST", `${placementBase(placementId)}/regrades/${enc(regradeId)}/apply`)).body;
+  (await callJsonWithStatus(RegradeSchema, "POST", `${placementBase(placementId)}/regrades/${enc(regradeId)}/apply`))
+    .body;
 
 export const cancelRegrade = async (placementId: string, regradeId: string) =>
-  (await call(RegradeSchema, "POST", `${placementBase(placementId)}/regrades/${enc(regradeId)}/cancel`)).body;
+  (await callJsonWithStatus(RegradeSchema, "POST", `${placementBase(placementId)}/regrades/${enc(regradeId)}/cancel`))
+    .body;
 
-export const fetchSessionInfo = async () => (await call(SessionInfoSchema, "GET", "/api/session")).body;
+export const fetchSessionInfo = async () => (await callJsonWithStatus(SessionInfoSchema, "GET", "/api/session")).body;
 
 /** The course roster from the LMS (LTI NRPS), where the LTI routes offer it; null where they do not. */
 export async function fetchRosterStudents(): Promise<{ userId: string; displayName: string }[] | null> {
