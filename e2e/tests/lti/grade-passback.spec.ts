@@ -5,34 +5,13 @@
 //
 // The quiz is answered through the API from the student's launched page (the session the launch made), the same
 // calls the quiz player makes (the player's own UI is covered by e2e/tests/quiz/).
-import type { Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";
-import { classroom, quizLink, until, type Classroom } from "./lms.ts";
+import { type Classroom, classroom, pageApi, quizLink, until } from "./lms.ts";
 
 let c: Classroom;
 test.afterEach(async () => {
   await c?.lms.close();
 });
-
-/** A same-origin API call from the page, with its session cookie, as the web app makes it. */
-function api<T = unknown>(
-  page: Page,
-  method: string,
-  path: string,
-  body?: unknown,
-): Promise<{ status: number; body: T }> {
-  return page.evaluate(
-    async ([m, p, b]) => {
-      const res = await fetch(p, {
-        method: m,
-        ...(b !== undefined && { headers: { "content-type": "application/json" }, body: JSON.stringify(b) }),
-      });
-      const text = await res.text();
-      return { status: res.status, body: (text ? JSON.parse(text) : null) as T };
-    },
-    [method, path, body] as const,
-  );
-}
 
 test("a student's launch, submit and released score arrive in the LMS gradebook", async ({
   page,
@@ -45,16 +24,16 @@ test("a student's launch, submit and released score arrive in the LMS gradebook"
   await page.goto(c.lms.launchUrl({ userId: c.student.id, courseId: c.course.id, linkId: link.id, mode: "window" }));
   await expect(page).toHaveURL(/\/quiz\/[0-9a-f-]{36}$/);
   const placementId = new URL(page.url()).pathname.split("/")[2]!;
-  const started = await api<{ attempt: { id: string } }>(page, "POST", `/api/placements/${placementId}/attempts`);
+  const started = await pageApi<{ attempt: { id: string } }>(page, "POST", `/api/placements/${placementId}/attempts`);
   expect([200, 201]).toContain(started.status);
   const attemptId = started.body.attempt.id;
   const save = (q: string, value: unknown) =>
-    api(page, "PUT", `/api/attempts/${attemptId}/answers/${q}`, { version: 10, value });
+    pageApi(page, "PUT", `/api/attempts/${attemptId}/answers/${q}`, { version: 10, value });
   expect((await save("q2", { kind: "single-choice", optionId: "c" })).status).toBe(200);
   expect((await save("q1", { kind: "text", text: "Transparent voxels let the inner structures show." })).status).toBe(
     200,
   );
-  expect((await api(page, "POST", `/api/attempts/${attemptId}/submit`)).status).toBe(200);
+  expect((await pageApi(page, "POST", `/api/attempts/${attemptId}/submit`)).status).toBe(200);
 
   const lineItem = link.lineItemId!;
   const pending = await until("the submission in the LMS", () => c.lms.model.grade(lineItem, c.student.id));
@@ -64,8 +43,8 @@ test("a student's launch, submit and released score arrive in the LMS gradebook"
   const teacher = await (await browser.newContext()).newPage();
   await teacher.goto(c.lms.launchUrl({ userId: c.teacher.id, courseId: c.course.id, linkId: link.id, mode: "window" }));
   await expect(teacher).toHaveURL(new RegExp(`/placements/${placementId}/settings$`));
-  expect((await api(teacher, "PUT", `/api/attempts/${attemptId}/scores/q1`, { points: 4 })).status).toBe(200);
-  const released = await api<{ released: string[] }>(teacher, "POST", `/api/placements/${placementId}/release`, {
+  expect((await pageApi(teacher, "PUT", `/api/attempts/${attemptId}/scores/q1`, { points: 4 })).status).toBe(200);
+  const released = await pageApi<{ released: string[] }>(teacher, "POST", `/api/placements/${placementId}/release`, {
     attemptIds: [attemptId],
   });
   expect(released.body.released).toEqual([attemptId]);
@@ -79,7 +58,7 @@ test("a student's launch, submit and released score arrive in the LMS gradebook"
   expect(graded).toMatchObject({ activityProgress: "Completed", scoreGiven: 104, scoreMaximum: 2100 });
   expect(c.lms.model.errors).toEqual([]);
 
-  const deliveries = await api<{
+  const deliveries = await pageApi<{
     students: { student: { displayName: string }; state: string; history: { outcome: string }[] }[];
   }>(teacher, "GET", `/api/placements/${placementId}/grade-deliveries`);
   expect(deliveries.body.students).toEqual([

@@ -2,6 +2,7 @@
 // "127.0.0.1", so the tool in the LMS's iframe is a cross-site frame; registered with the tool by LTI Dynamic
 // Registration, done here as the LMS's admin page would (tests that show the registration UI do it in the browser).
 import { ROLE, startTestLms, type LmsCourse, type LmsUser, type TestLms } from "@volumevisual/test-lms";
+import type { Page } from "@playwright/test";
 
 export { ROLE, type TestLms };
 
@@ -71,4 +72,24 @@ export async function until<T>(what: string, fn: () => T | null | undefined | fa
     if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
     await new Promise((r) => setTimeout(r, 100));
   }
+}
+
+/** A same-origin API call from a launched page, with the session cookie its launch made, as the web app makes it. */
+export function pageApi<T = unknown>(
+  page: Page,
+  method: string,
+  path: string,
+  body?: unknown,
+): Promise<{ status: number; body: T }> {
+  return page.evaluate(
+    async ([m, p, b]) => {
+      const res = await fetch(p, {
+        method: m,
+        ...(b !== undefined && { headers: { "content-type": "application/json" }, body: JSON.stringify(b) }),
+      });
+      const text = await res.text();
+      return { status: res.status, body: (text ? JSON.parse(text) : null) as T };
+    },
+    [method, path, body] as const,
+  );
 }

@@ -35,6 +35,8 @@ beforeAll(async () => {
   server = await startTestServer({ DATABASE_URL: inject("databaseUrl") });
   course = await testCourse(server, "regrade");
   ta = await course.member("Tomas TA", "ta");
+  // The TA releases below (dashboard/release.ts: only instructors may unless the course lets TAs).
+  await server.ctx.db().course.update({ where: { id: course.courseId }, data: { taCanRelease: true } });
   await server.ctx.db().gradingJob.deleteMany({}); // this file owns the queue while it runs
   originalHash = (await server.ctx.db().quiz.findUniqueOrThrow({ where: { id: PAPER_QUIZ } })).currentHash;
   worker = startTestWorker(server);

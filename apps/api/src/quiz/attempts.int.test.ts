@@ -19,6 +19,8 @@ let course: TestCourse;
 beforeAll(async () => {
   server = await startTestServer({ DATABASE_URL: inject("databaseUrl") });
   course = await testCourse(server, "attempts");
+  // The TAs of this course may release (dashboard/release.ts; only instructors may by default).
+  await server.ctx.db().course.update({ where: { id: course.courseId }, data: { taCanRelease: true } });
 });
 afterAll(async () => {
   await server?.close();

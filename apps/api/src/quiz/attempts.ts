@@ -128,9 +128,11 @@ export async function attemptView(db: Db, attempt: AttemptRow, forStaff: boolean
     serverTime: new Date().toISOString(),
     quiz: toStudentQuiz(version.quiz, attemptOrder(version.quiz, attempt.seed)),
     answers: answers.map(answerRecord),
-    // Staff hold the key anyway; a student gets it only when no attempt of theirs can still use it.
-    results: attempt.releasedAt
-      ? await releasedResults(db, attempt, version.quiz, forStaff || (await keyRevealedTo(db, attempt)))
-      : null,
+    // Staff hold the key anyway; a student gets it only when no attempt of theirs can still use it. Questions
+    // released on their own show before the attempt is (quiz/results.ts).
+    results:
+      attempt.status === "submitted"
+        ? await releasedResults(db, attempt, version.quiz, async () => forStaff || (await keyRevealedTo(db, attempt)))
+        : null,
   };
 }

@@ -1,6 +1,6 @@
 // What a student sees after release: the score and feedback per question, the grader's images of parameter answers,
 // and, once the placement reveals the answer key to this student (quiz/reveal.ts), the correct options and
-// explanations. Never called for an attempt that is not released.
+// explanations. Before the attempt's release, the questions released on their own and nothing else.
 import type { AttemptResults, Quiz } from "@volumevisual/quiz-schema";
 import type { Db } from "../db/client.ts";
 import type { AttemptRow } from "./access.ts";
@@ -32,32 +32,44 @@ export async function keyRevealedTo(db: Db, attempt: Pick<AttemptRow, "resourceL
   return answersRevealed(settings, { attempts, extraAttempts: accommodation?.extraAttempts ?? 0 }, new Date());
 }
 
+/**
+ * What the student sees of an attempt's scores: everything once the attempt is released; before that, only the
+ * questions released on their own (dashboard/release.ts), with `score` and `maxScore` summed over those alone; null
+ * while nothing is released. A question not released sends nothing of its own, not even its feedback, and the key
+ * is revealed only for released questions.
+ */
 export async function releasedResults(
   db: Db,
   attempt: AttemptRow,
   quiz: Quiz,
-  reveal: boolean,
-): Promise<AttemptResults> {
-  if (!attempt.releasedAt) throw new Error("releasedResults called for an unreleased attempt");
+  /** Asked only when something is released: whether the student may see the key now. */
+  revealed: () => Promise<boolean>,
+): Promise<AttemptResults | null> {
   const scores = new Map(
     (await db.questionScore.findMany({ where: { attemptId: attempt.id } })).map((s) => [s.questionId, s]),
   );
+  const whole = attempt.releasedAt !== null;
+  const shown = whole ? quiz.questions : quiz.questions.filter((q) => scores.get(q.id)?.releasedAt);
+  if (shown.length === 0) return null;
+  const reveal = await revealed();
+  const questions = shown.map((q) => {
+    const s = scores.get(q.id);
+    const correct = q.kind === "single-choice" ? [q.correct] : q.kind === "multiple-choice" ? q.correct : undefined;
+    return {
+      questionId: q.id,
+      points: s?.points ?? 0,
+      maxPoints: q.points,
+      feedback: s?.feedback ?? "",
+      criteria: parseCriteria(s?.criteria ?? []),
+      images: imagesView(attempt.id, q.id, s?.images),
+      ...(reveal && correct && { correctOptionIds: correct }),
+      ...(reveal && q.explanation !== undefined && { explanation: q.explanation }),
+    };
+  });
+  const sum = (f: (r: (typeof questions)[number]) => number) => questions.reduce((n, r) => n + f(r), 0);
   return {
-    score: attempt.score ?? 0,
-    maxScore: attempt.maxScore,
-    questions: quiz.questions.map((q) => {
-      const s = scores.get(q.id);
-      const correct = q.kind === "single-choice" ? [q.correct] : q.kind === "multiple-choice" ? q.correct : undefined;
-      return {
-        questionId: q.id,
-        points: s?.points ?? 0,
-        maxPoints: q.points,
-        feedback: s?.feedback ?? "",
-        criteria: parseCriteria(s?.criteria ?? []),
-        images: imagesView(attempt.id, q.id, s?.images),
-        ...(reveal && correct && { correctOptionIds: correct }),
-        ...(reveal && q.explanation !== undefined && { explanation: q.explanation }),
-      };
-    }),
+    score: whole ? (attempt.score ?? 0) : Math.round(sum((r) => r.points) * 1000) / 1000,
+    maxScore: whole ? attempt.maxScore : sum((r) => r.maxPoints),
+    questions,
   };
 }

@@ -4,7 +4,7 @@ import {
   AttemptViewSchema,
   QuestionIdSchema,
   QuestionScoreSchema,
-  ReleaseResultSchema,
+  ReleaseReplySchema,
   SaveAnswerRequestSchema,
   SavedAnswerSchema,
   ScoreInputSchema,
@@ -13,11 +13,12 @@ import {
 import { Router } from "express";
 import { z } from "zod";
 import type { AppContext } from "../context.ts";
+import { releaseAttempts } from "../dashboard/release.ts";
 import { defineRoute } from "../http/api-route.ts";
 import { isStaff } from "../quiz/access.ts";
 import { answerRecord } from "../quiz/answers-read.ts";
 import { attemptSummary, attemptView, readAttemptFor } from "../quiz/attempts.ts";
-import { releaseScores, scoreQuestion } from "../quiz/grading.ts";
+import { scoreQuestion } from "../quiz/grading.ts";
 import { questionCounts } from "../quiz/placements.ts";
 import { scoresOf } from "../quiz/score-views.ts";
 import { quizVersion } from "../quiz/quiz-store.ts";
@@ -138,11 +139,12 @@ export function attemptRoutes(ctx: AppContext): Router {
     summary: "Release this attempt's scores to its student (and to the LMS)",
     access: STAFF,
     params: Attempt,
-    responses: { 200: ReleaseResultSchema },
+    description: "Instructors; TAs where the course lets them (403 `release_not_allowed` otherwise).",
+    responses: { 200: ReleaseReplySchema },
     errors: [404],
     handler: async ({ auth, params }) => {
       const a = await readAttemptFor(db(), auth, params.attemptId);
-      return { status: 200 as const, body: await releaseScores(db(), a.resourceLinkId, [a.id]) };
+      return { status: 200 as const, body: await releaseAttempts(db(), ctx.log, auth, a.resourceLinkId, [a.id]) };
     },
   });
   return router;

@@ -10,16 +10,16 @@ import {
   PlacementSchema,
   QuizSchema,
   ReleaseRequestSchema,
-  ReleaseResultSchema,
+  ReleaseReplySchema,
   StaffAttemptListSchema,
 } from "@volumevisual/quiz-schema";
 import { Router } from "express";
 import { z } from "zod";
 import type { AppContext } from "../context.ts";
+import { releaseAttempts } from "../dashboard/release.ts";
 import { defineRoute } from "../http/api-route.ts";
 import { placementFor } from "../quiz/access.ts";
 import { attemptsOf, attemptSummary, attemptView, placementSettings, startAttempt } from "../quiz/attempts.ts";
-import { releaseScores } from "../quiz/grading.ts";
 import {
   coursePlacements,
   deleteAccommodation,
@@ -197,11 +197,12 @@ export function placementRoutes(ctx: AppContext): Router {
     access: STAFF,
     params: Placement,
     body: ReleaseRequestSchema,
-    responses: { 200: ReleaseResultSchema },
+    description: "Instructors; TAs where the course lets them (403 `release_not_allowed` otherwise).",
+    responses: { 200: ReleaseReplySchema },
     errors: [404],
     handler: async ({ auth, params, body }) => {
       const p = await placementFor(db(), auth, params.placementId);
-      return { status: 200 as const, body: await releaseScores(db(), p.id, body.attemptIds) };
+      return { status: 200 as const, body: await releaseAttempts(db(), ctx.log, auth, p.id, body.attemptIds) };
     },
   });
   return router;

@@ -5,7 +5,7 @@
 // hand and release; and regrades.
 import { useMemo } from "react";
 import { Link } from "../router/router.tsx";
-import { quizPath } from "../router/routes.ts";
+import { gradingOverviewPath, quizPath } from "../router/routes.ts";
 import { AccommodationsSection } from "./AccommodationsSection.tsx";
 import { AttemptsSection } from "./AttemptsSection.tsx";
 import { AutomaticGradingSection } from "./grading/AutomaticGradingSection.tsx";
@@ -49,7 +49,8 @@ export default function SettingsPage({ placementId }: { placementId: string }) {
       <h1>Quiz settings: {data.placement.title}</h1>
       <p className="vv-admin__lead">
         {data.quiz.title}: {data.placement.quiz.questionCount} questions, {data.placement.quiz.maxScore} points.{" "}
-        <Link href={quizPath(placementId)}>The student&apos;s page</Link>
+        <Link href={quizPath(placementId)}>The student&apos;s page</Link> ·{" "}
+        <Link href={gradingOverviewPath(placementId)}>Grading overview</Link>
         {!instructor && " · You are signed in as a teaching assistant: you can grade and release, not change settings."}
       </p>
       <SettingsForm
