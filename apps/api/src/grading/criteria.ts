@@ -50,7 +50,7 @@ function parameterName(name: RubricParameter): string {
   return `The ${part === "min" ? "lower" : "upper"} ${axis} cutting plane`;
 }
 
-const VOLUME_AXES: Record<VolumeAxis, [number, number, number]> = {
+export const VOLUME_AXES: Record<VolumeAxis, [number, number, number]> = {
   "+x": [1, 0, 0],
   "-x": [-1, 0, 0],
   "+y": [0, 1, 0],
@@ -59,7 +59,7 @@ const VOLUME_AXES: Record<VolumeAxis, [number, number, number]> = {
   "-z": [0, 0, -1],
 };
 // Camera space as the renderer defines it: +x right, +y up, the viewer on +z looking down -z.
-const SCREEN: Record<ScreenDirection, [number, number, number]> = {
+export const SCREEN: Record<ScreenDirection, [number, number, number]> = {
   right: [1, 0, 0],
   left: [-1, 0, 0],
   up: [0, 1, 0],
@@ -97,7 +97,7 @@ function falloff(value: number, full: number, zero: number, points: number, high
   return round((points * (value - zero)) / (full - zero));
 }
 
-function opacityStatistic(p: RenderParams, from: number, to: number, statistic: "max" | "min" | "mean"): number {
+export function opacityStatistic(p: RenderParams, from: number, to: number, statistic: "max" | "min" | "mean"): number {
   const at = (v: number) => evaluateTransfer(p.transferFunction, v)[3];
   // Opacity is piecewise linear: its extremes lie at the range's ends or at nodes, and its mean is exact by
   // trapezoids between those points.

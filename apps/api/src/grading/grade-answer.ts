@@ -10,6 +10,7 @@ import {
   type ParameterTask,
   type RenderMode,
   type RenderParams,
+  taskMode,
 } from "@volumevisual/quiz-schema";
 import type { RgbaImage } from "@volumevisual/renderer/core";
 import { encodePng } from "@volumevisual/volume";
@@ -81,11 +82,9 @@ export function renderKey(params: RenderParams, mode: RenderMode, size: number):
     .digest("hex");
 }
 
-/** The mode the stored images use: the first image criterion's, else the panel the task asks the student to use. */
+/** The mode the stored images use: the one the task asks the student to work in (quiz-schema quiz/task-mode.ts). */
 export function imageMode(q: ParameterTask): RenderMode {
-  const image = q.rubric.criteria.find((c) => c.kind === "image-ssim");
-  if (image) return image.mode;
-  return q.scene.panel === "ir" ? "ir" : "dvr";
+  return taskMode(q);
 }
 
 function backgroundOf(params: RenderParams): [number, number, number] {

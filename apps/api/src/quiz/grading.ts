@@ -139,9 +139,14 @@ export async function refreshTotal(tx: Tx, attemptId: string): Promise<void> {
   else if (parseOverrides(a.resourceLink.settings).releasePolicy === "auto") await release(tx, a, new Date());
 }
 
-/** Releases a fully graded attempt: students see their scores, and the LMS gets the final grade. */
+/**
+ * Releases a fully graded attempt: students see their scores, and the LMS gets the final grade. Each question's
+ * `releasedAt` is set too, so "released" means one thing per score whether it came by question or by attempt
+ * (apps/api/src/dashboard/release.ts).
+ */
 export async function release(tx: Tx, a: AttemptForTotal, now: Date): Promise<void> {
   await tx.attempt.update({ where: { id: a.id }, data: { releasedAt: now } });
+  await tx.questionScore.updateMany({ where: { attemptId: a.id, releasedAt: null }, data: { releasedAt: now } });
   await writeReleasedGrade(tx, a);
 }
 
@@ -175,47 +180,68 @@ export async function scoreQuestion(
   questionId: string,
   input: ScoreInput,
 ): Promise<QuestionScore> {
-  return db.$transaction(async (tx) => {
-    const a = await lockAttempt(tx, attemptId);
-    if (a.status !== "submitted") throw conflict("Only submitted attempts can be scored.", "not_submitted");
-    const { questions } = await quizVersion(db, a.quizVersionId);
-    const q = questions.get(questionId);
-    if (!q) throw notFound(`This quiz has no question "${questionId}".`);
-    let criteria: CriterionResult[] = [];
-    let points: number;
-    if (input.criteria) {
-      if (q.kind !== "parameter-task") throw badRequest(`question ${q.id} has no rubric; give points instead`);
-      criteria = criteriaPoints(q, input.criteria);
-      points = round(criteria.reduce((n, c) => n + c.points, 0));
-      if (input.points !== undefined && Math.abs(input.points - points) > 1e-9)
-        throw badRequest(`points (${input.points}) must equal the sum of the criteria (${points})`);
-    } else {
-      points = input.points ?? 0;
-    }
+  return db.$transaction((tx) => scoreQuestionIn(tx, db, auth, attemptId, questionId, input));
+}
+
+/** Clamps a total to the question's 0..max: a free adjustment may not take a score below none or above full. */
+export function clampPoints(points: number, max: number): number {
+  return round(Math.min(max, Math.max(0, points)));
+}
+
+/** A person's score inside the caller's transaction (several answers of a group share one). */
+export async function scoreQuestionIn(
+  tx: Tx,
+  db: Db,
+  auth: Auth,
+  attemptId: string,
+  questionId: string,
+  input: ScoreInput,
+): Promise<QuestionScore> {
+  const a = await lockAttempt(tx, attemptId);
+  if (a.status !== "submitted") throw conflict("Only submitted attempts can be scored.", "not_submitted");
+  const { questions } = await quizVersion(db, a.quizVersionId);
+  const q = questions.get(questionId);
+  if (!q) throw notFound(`This quiz has no question "${questionId}".`);
+  const adjustment = input.adjustment ?? 0;
+  let criteria: CriterionResult[] = [];
+  let points: number;
+  if (input.criteria) {
+    if (q.kind !== "parameter-task") throw badRequest(`question ${q.id} has no rubric; give points instead`);
+    criteria = criteriaPoints(q, input.criteria);
+    points = clampPoints(criteria.reduce((n, c) => n + c.points, 0) + adjustment, q.points);
+    if (input.points !== undefined && Math.abs(input.points - points) > 1e-9)
+      throw badRequest(`points (${input.points}) must equal the sum of the criteria and the adjustment (${points})`);
+  } else {
+    points = input.points ?? 0;
     if (points > q.points) throw badRequest(`question ${q.id} is worth at most ${q.points} points`);
-    const answer = await tx.answer.findUnique({
-      where: { attemptId_questionId: { attemptId, questionId } },
-      select: { version: true },
-    });
-    await writeScore(
-      tx,
-      { attemptId, questionId, maxPoints: q.points },
-      {
-        status: "graded",
-        points,
-        source: "staff",
-        criteria,
-        feedback: input.feedback,
-        gradedById: auth.userId,
-        answerVersion: answer?.version ?? null,
-      },
-      { source: "staff", byUserId: auth.userId, reason: input.feedback || "scored by hand" },
-    );
-    await refreshTotal(tx, attemptId);
-    const score = (await scoresOf(tx, attemptId)).find((s) => s.questionId === questionId);
-    if (!score) throw new Error("score vanished inside its transaction");
-    return score;
+    points = clampPoints(points + adjustment, q.points);
+  }
+  const answer = await tx.answer.findUnique({
+    where: { attemptId_questionId: { attemptId, questionId } },
+    select: { version: true },
   });
+  const why = input.feedback || "scored by hand";
+  await writeScore(
+    tx,
+    { attemptId, questionId, maxPoints: q.points },
+    {
+      status: "graded",
+      points,
+      source: "staff",
+      criteria,
+      feedback: input.feedback,
+      gradedById: auth.userId,
+      answerVersion: answer?.version ?? null,
+      adjustment,
+      // Scoring by hand is a review: the person looked at the answer and decided.
+      reviewedById: auth.userId,
+    },
+    { source: "staff", byUserId: auth.userId, reason: adjustment ? `${why} (adjustment ${adjustment})` : why },
+  );
+  await refreshTotal(tx, attemptId);
+  const score = (await scoresOf(tx, attemptId)).find((s) => s.questionId === questionId);
+  if (!score) throw new Error("score vanished inside its transaction");
+  return score;
 }
 
 /** Every change of one question's score, oldest first. */

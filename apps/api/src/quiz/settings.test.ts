@@ -13,6 +13,7 @@ describe("effective settings", () => {
       dueAt: null,
       releasePolicy: "hold",
       revealAnswers: "after_due_date",
+      anonymousGrading: false,
     });
     expect(
       effectiveSettings(quiz, { attemptsAllowed: null, timeLimitMinutes: 45, dueAt: "2030-03-01T12:30:00+02:00" }),
@@ -22,9 +23,11 @@ describe("effective settings", () => {
       dueAt: "2030-03-01T10:30:00.000Z",
       releasePolicy: "hold",
       revealAnswers: "after_due_date",
+      anonymousGrading: false,
     });
     expect(effectiveSettings(quiz, { timeLimitMinutes: null }).timeLimitMinutes).toBeNull();
     expect(effectiveSettings(quiz, { releasePolicy: "auto" }).releasePolicy).toBe("auto");
+    expect(effectiveSettings(quiz, { anonymousGrading: true }).anonymousGrading).toBe(true);
   });
 
   it("reveals answers after the due date unless the placement says otherwise, never where the quiz says so", () => {
@@ -52,6 +55,7 @@ describe("deadlines", () => {
       dueAt: due,
       releasePolicy: "hold" as const,
       revealAnswers: "after_due_date" as const,
+      anonymousGrading: false,
     };
     expect(computeDeadline(start, settings, extra)).toEqual(at(expected));
   });

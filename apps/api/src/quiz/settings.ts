@@ -30,6 +30,7 @@ export function effectiveSettings(quiz: QuizSettings, overrides: PlacementOverri
     releasePolicy: overrides.releasePolicy ?? "hold",
     // A quiz that says it never reveals its answers keeps them, whatever a placement says (quiz/reveal.ts).
     revealAnswers: quiz.revealAnswersAfterRelease ? (overrides.revealAnswers ?? "after_due_date") : "never",
+    anonymousGrading: overrides.anonymousGrading ?? false,
   };
 }
 

@@ -1,5 +1,5 @@
-// Attempts allowed, time limit, due date, release policy and when the correct answers show, of a placement
-// (PUT /api/placements/:id/settings).
+// Attempts allowed, time limit, due date, release policy, when the correct answers show and anonymous grading, of a
+// placement (PUT /api/placements/:id/settings).
 // The first three are each the quiz's own value, "none", or this placement's value; a change applies to attempts
 // already running (their deadlines are recomputed on the server). The due date is entered and shown in the
 // browser's time zone, named beside it. Only instructors save; TAs see the form read-only.
@@ -101,6 +101,7 @@ export function SettingsForm(props: {
   const [release, setRelease] = useState(props.placement.settings.releasePolicy);
   const quizNeverReveals = !props.quizSettings.revealAnswersAfterRelease;
   const [reveal, setReveal] = useState(o.revealAnswers ?? props.placement.settings.revealAnswers);
+  const [anonymous, setAnonymous] = useState(props.placement.settings.anonymousGrading);
   const [errors, setErrors] = useState<Record<string, string>>({});
   const [busy, setBusy] = useState(false);
   const [result, setResult] = useState<{ ok: boolean; text: string } | null>(null);
@@ -109,7 +110,11 @@ export function SettingsForm(props: {
   const zone = timeZoneLabel();
 
   function overrides(): PlacementOverrides | null {
-    const next: PlacementOverrides = { releasePolicy: release, ...(!quizNeverReveals && { revealAnswers: reveal }) };
+    const next: PlacementOverrides = {
+      releasePolicy: release,
+      ...(!quizNeverReveals && { revealAnswers: reveal }),
+      ...(anonymous && { anonymousGrading: true }),
+    };
     const errs: Record<string, string> = {};
     const int = (
       s: FieldState,
@@ -170,7 +175,8 @@ export function SettingsForm(props: {
         {effective.releasePolicy === "auto"
           ? "scores are released once an attempt is fully graded"
           : "scores wait for staff to release them"}
-        ; correct answers: {revealAnswersText(effective, "student").toLowerCase()}.
+        ; correct answers: {revealAnswersText(effective, "student").toLowerCase()}
+        {effective.anonymousGrading ? "; TAs grade anonymously" : ""}.
       </p>
       <form onSubmit={(e) => void save(e)} className="vv-admin__form" noValidate>
         <OverrideField
@@ -213,6 +219,14 @@ export function SettingsForm(props: {
           disabled={disabled}
           quizNeverReveals={quizNeverReveals}
         />
+        <fieldset className="vv-admin__field" disabled={disabled}>
+          <legend>Anonymous grading</legend>
+          <label className="vv-admin__choice">
+            <input type="checkbox" checked={anonymous} onChange={(e) => setAnonymous(e.target.checked)} />
+            TAs grade without seeing names: the grading pages show each student as an alias (&quot;Student 7K3QX&quot;);
+            instructors still see names
+          </label>
+        </fieldset>
         <p className="vv-muted">
           At the due date no attempt can start, and running attempts are submitted. Times are in your time zone, {zone};
           students see the due date in theirs.

@@ -122,14 +122,15 @@ export type GradingStatus = z.output<typeof GradingStatusSchema>;
 export const RetryResultSchema = z.object({ retried: z.number().int() });
 export type RetryResult = z.output<typeof RetryResultSchema>;
 
-export const RegradeRequestSchema = z.object({
+/** Staff asking the grader to score answers again (not a student's regrade request, api/regrade-requests.ts). */
+export const NewRegradeSchema = z.object({
   /** One question, or every question the grader can score again when left out. */
   questionId: QuestionIdSchema.optional(),
   /** Grade with the rubrics and keys of this quiz version; the quiz's current version when left out. */
   quizVersionId: z.uuid().optional(),
   reason: storableText(z.string().max(500)).default(""),
 });
-export type RegradeRequest = z.output<typeof RegradeRequestSchema>;
+export type NewRegrade = z.output<typeof NewRegradeSchema>;
 
 export const RegradeItemSchema = z.object({
   attemptId: z.uuid(),
@@ -221,6 +222,8 @@ export const ScoreInputSchema = z
       .max(30)
       .optional(),
     feedback: storableText(z.string().max(10_000)).default(""),
+    /** Free points added (or, negative, taken) on top of the points or criteria; the total is clamped to 0..max. */
+    adjustment: z.number().min(-1000).max(1000).optional(),
   })
   .refine((s) => s.points !== undefined || s.criteria !== undefined, "give points or criteria");
 export type ScoreInput = z.output<typeof ScoreInputSchema>;

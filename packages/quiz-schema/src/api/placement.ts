@@ -32,6 +32,8 @@ export const PlacementOverridesSchema = z.object({
   dueAt: instant.nullable().optional(),
   releasePolicy: ReleasePolicySchema.optional(),
   revealAnswers: RevealAnswersSchema.optional(),
+  /** TAs grade without seeing who answered: the grading pages show each student's alias only (off by default). */
+  anonymousGrading: z.boolean().optional(),
 });
 export type PlacementOverrides = z.output<typeof PlacementOverridesSchema>;
 
@@ -42,6 +44,7 @@ export const EffectiveSettingsSchema = z.object({
   dueAt: z.iso.datetime().nullable(),
   releasePolicy: ReleasePolicySchema,
   revealAnswers: RevealAnswersSchema,
+  anonymousGrading: z.boolean(),
 });
 export type EffectiveSettings = z.output<typeof EffectiveSettingsSchema>;
 

@@ -1,14 +1,22 @@
 // A student's answer as staff review it: the options chosen (and the correct ones), the text, or for a parameter
 // task the grader's three images. Until the grader has rendered the answer, the server renders the saved
 // parameters instead (the /api/render image the study component uses without WebGL2), said so in its caption.
-import type { AnswerValue, GradedImages, ParameterTask, Question, RenderParams } from "@volumevisual/quiz-schema";
+import {
+  taskMode,
+  type AnswerValue,
+  type GradedImages,
+  type ParameterTask,
+  type Question,
+  type RenderParams,
+} from "@volumevisual/quiz-schema";
 import { renderImageUrl } from "@volumevisual/renderer/core";
 import { referenceImageUrl } from "../../quiz/api/quiz-api.ts";
 import { GradedImagesView } from "../../quiz/results/GradedImagesView.tsx";
 
 function ServerRendering(props: { attemptId: string; question: ParameterTask; params: RenderParams }) {
   const q = props.question;
-  const mode = q.scene.panel === "ir" || q.referenceImage === "ir" ? "ir" : "dvr";
+  // The mode the task is worked in, not the reference image's (Q12 and Q18 show an IR reference of a DVR task).
+  const mode = taskMode(q);
   return (
     <>
       <p className="vv-muted">

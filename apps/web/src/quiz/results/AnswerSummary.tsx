@@ -1,7 +1,7 @@
 // What the student answered, read-only: the options with their choice (and, when revealed after release, the
 // correct ones), the text, or for a rendering the grader's images once released (a server-rendered picture of the
 // saved rendering parameters before that, or where the grader kept none).
-import type { GradedImages, StudentQuestion } from "@volumevisual/quiz-schema";
+import { taskMode, type GradedImages, type StudentQuestion } from "@volumevisual/quiz-schema";
 import { renderImageUrl } from "@volumevisual/renderer/core";
 import { referenceImageUrl } from "../api/quiz-api.ts";
 import { useQuiz } from "../state/quiz-slice.ts";
@@ -65,7 +65,8 @@ export function AnswerSummary({
       </div>
     );
   const params = value?.kind === "parameter-task" ? value.params : null;
-  const mode = question.scene.panel === "ir" || question.referenceImage === "ir" ? "ir" : "dvr";
+  // The mode the task is worked in, not the reference image's (quiz-schema quiz/task-mode.ts).
+  const mode = taskMode(question);
   return (
     <div className="vv-review__answer">
       <h3>Your answer</h3>

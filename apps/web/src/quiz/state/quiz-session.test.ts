@@ -180,6 +180,7 @@ class FakeApi implements QuizServices {
         dueAt: null,
         releasePolicy: "hold",
         revealAnswers: "after_due_date",
+        anonymousGrading: false,
       },
       me: { extraTimeMinutes: 0, extraAttempts: 0, attemptsLeft: 2, attempts: this.attempt ? [this.attempt] : [] },
     };
