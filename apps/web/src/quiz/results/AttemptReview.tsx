@@ -1,9 +1,16 @@
 // A submitted attempt: before release, "submitted, waiting for grading" with the answers as
 // saved (the API gives students no score before release: AttemptSummary.score and AttemptView.results are null);
 // after release, the score and, per question, the points, the feedback, the rubric criteria with what was found,
-// the grader's images of a rendering, and where the quiz reveals them the correct options and the explanation. The
-// student's other attempts and, where attempts are left, the way to start another.
-import type { AttemptSummary, QuestionResult, ReleasePolicy, StudentQuestion } from "@volumevisual/quiz-schema";
+// the grader's images of a rendering, and where the quiz reveals them the correct options and the explanation; per
+// released question, the student's regrade requests with staff's replies and a way to ask for one
+// (RegradeRequestPanel.tsx). The student's other attempts and, where attempts are left, the way to start another.
+import type {
+  AttemptSummary,
+  QuestionResult,
+  RegradeRequest,
+  ReleasePolicy,
+  StudentQuestion,
+} from "@volumevisual/quiz-schema";
 import { formatPoints } from "../../lib/format/numbers.ts";
 import { formatInstant } from "../intro/format-settings.ts";
 import { startBlocker } from "../intro/QuizIntro.tsx";
@@ -13,6 +20,8 @@ import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
 import { AnswerSummary } from "./AnswerSummary.tsx";
 import { Markdown } from "../text/Markdown.tsx";
+import { RegradeRequestPanel } from "./RegradeRequestPanel.tsx";
+import { useRegradeRequests, type RequestsState } from "./use-regrade-requests.ts";
 
 const points = formatPoints;
 
@@ -55,13 +64,20 @@ function Status({ attempt, releasePolicy }: { attempt: AttemptSummary; releasePo
 }
 
 function QuestionReview({
+  attemptId,
   question,
   index,
   result,
+  requests,
+  onAsked,
 }: {
+  attemptId: string;
   question: StudentQuestion;
   index: number;
   result: QuestionResult | undefined;
+  /** This question's regrade requests, once the results are released and they are loaded. */
+  requests: RegradeRequest[] | null;
+  onAsked: () => void;
 }) {
   const label = questionLabel(question, index);
   const id = `review-${question.id}`;
@@ -119,6 +135,16 @@ function QuestionReview({
               <Markdown source={result.explanation} className="vv-prose" />
             </div>
           )}
+          {requests && (
+            <RegradeRequestPanel
+              attemptId={attemptId}
+              question={question}
+              label={label}
+              criteria={result.criteria}
+              requests={requests}
+              onAsked={onAsked}
+            />
+          )}
         </div>
       )}
     </article>
@@ -130,9 +156,12 @@ export function AttemptReview() {
   const placement = useQuiz((s) => s.placement);
   const starting = useQuiz((s) => s.starting);
   const session = useQuizSession();
+  const regrade = useRegradeRequests(view?.attempt.id ?? "", (view?.results ?? null) !== null);
   if (!view) return null;
   const { attempt, quiz, results } = view;
   const byQuestion = new Map(results?.questions.map((r) => [r.questionId, r]) ?? []);
+  const requestsOf = (questionId: string) =>
+    regrade.state.status === "ready" ? regrade.state.requests.filter((r) => r.questionId === questionId) : null;
   const attempts = placement?.me?.attempts ?? [];
   const blocker = placement ? startBlocker(placement) : "";
   return (
@@ -171,11 +200,33 @@ export function AttemptReview() {
           </button>
         )}
       </div>
+      <RequestsNotice state={regrade.state} onRetry={regrade.reload} />
       <div className="vv-review__questions">
         {quiz.questions.map((q, i) => (
-          <QuestionReview key={q.id} question={q} index={i} result={byQuestion.get(q.id)} />
+          <QuestionReview
+            key={q.id}
+            attemptId={attempt.id}
+            question={q}
+            index={i}
+            result={byQuestion.get(q.id)}
+            requests={requestsOf(q.id)}
+            onAsked={regrade.reload}
+          />
         ))}
       </div>
     </main>
+  );
+}
+
+/** A failed load of the regrade requests, said once above the questions; the results stay readable. */
+function RequestsNotice({ state, onRetry }: { state: RequestsState; onRetry: () => void }) {
+  if (state.status !== "error") return null;
+  return (
+    <p className="vv-notice vv-notice--error" role="alert">
+      Your regrade requests could not be loaded: {state.message}{" "}
+      <button type="button" className="vv-button vv-button--small" onClick={onRetry}>
+        Try again
+      </button>
+    </p>
   );
 }
