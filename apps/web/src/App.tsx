@@ -14,6 +14,9 @@ const StudyPage = lazy(() => import("./study/StudyPage.tsx"));
 const About = lazy(() => import("./pages/About.tsx"));
 const QuizPage = lazy(() => import("./quiz/QuizPage.tsx"));
 const SettingsPage = lazy(() => import("./placements/SettingsPage.tsx"));
+const RegradeRequestsPage = lazy(() => import("./grading/requests/RegradeRequestsPage.tsx"));
+const GradingOverviewPage = lazy(() => import("./grading/overview/GradingOverviewPage.tsx"));
+const QuestionGradingPage = lazy(() => import("./grading/question/QuestionGradingPage.tsx"));
 
 interface PageDef {
   title: (route: RouteMatch) => string;
@@ -40,6 +43,24 @@ const PAGES: Record<RouteName, PageDef> = {
   "placement-settings": {
     title: () => "Quiz settings · VolumeVisual",
     render: (r) => <SettingsPage key={r.params["placementId"]} placementId={r.params["placementId"] ?? ""} />,
+  },
+  "grading-overview": {
+    title: () => "Grading overview · VolumeVisual",
+    render: (r) => <GradingOverviewPage key={r.params["placementId"]} placementId={r.params["placementId"] ?? ""} />,
+  },
+  "question-grading": {
+    title: () => "Grading a question · VolumeVisual",
+    render: (r) => (
+      <QuestionGradingPage
+        key={`${r.params["placementId"]}/${r.params["questionId"]}`}
+        placementId={r.params["placementId"] ?? ""}
+        questionId={r.params["questionId"] ?? ""}
+      />
+    ),
+  },
+  "regrade-requests": {
+    title: () => "Regrade requests · VolumeVisual",
+    render: (r) => <RegradeRequestsPage key={r.params["placementId"]} placementId={r.params["placementId"] ?? ""} />,
   },
   "not-found": { title: () => "Not found · VolumeVisual", render: () => <NotFound /> },
 };

@@ -73,7 +73,7 @@ export type {
   Regrade,
   RegradeItem,
   RegradeList,
-  RegradeRequest,
+  NewRegrade,
   RetryResult,
   ScoreChange,
   ScoreHistory,
@@ -93,7 +93,7 @@ export {
   QuestionScoreSchema,
   RegradeItemSchema,
   RegradeListSchema,
-  RegradeRequestSchema,
+  NewRegradeSchema,
   RegradeSchema,
   RetryResultSchema,
   ScoreChangeSchema,
@@ -230,6 +230,7 @@ export {
   StudentFigureSchema,
 } from "./quiz/scene.ts";
 export { multipleChoiceFraction, scoreChoice } from "./quiz/score-choice.ts";
+export { taskMode } from "./quiz/task-mode.ts";
 export type {
   DatasetCredit,
   DatasetDefaults,
@@ -297,3 +298,122 @@ export {
   truncateText,
   UNSTORABLE_MESSAGE,
 } from "./text.ts";
+export type {
+  GradingComment,
+  GradingCommentList,
+  NewRubricItem,
+  RescorePreview,
+  RescoreRow,
+  RubricAnswer,
+  RubricItem,
+  RubricItemChange,
+  RubricItemEdit,
+  RubricItemEditResult,
+  RubricItemVersion,
+  RubricScoreInput,
+  RubricScoreResult,
+  RubricState,
+} from "./api/rubric-items.ts";
+export {
+  AttemptIdListQuerySchema,
+  GradingCommentListSchema,
+  GradingCommentSchema,
+  NewGradingCommentSchema,
+  NewRubricItemSchema,
+  RescorePreviewSchema,
+  RescoreRowSchema,
+  RubricAnswerSchema,
+  RubricItemChangeSchema,
+  RubricItemEditResultSchema,
+  RubricItemEditSchema,
+  RubricItemPreviewQuerySchema,
+  RubricItemSchema,
+  RubricItemVersionSchema,
+  RubricOrderSchema,
+  RubricScoreInputSchema,
+  RubricScoreResultSchema,
+  RubricStateSchema,
+  rubricPoints,
+} from "./api/rubric-items.ts";
+export type { AllAtOnce, AnswerRevision, AnswerRevisionList, RevisionChange } from "./api/revisions.ts";
+export {
+  AllAtOnceSchema,
+  AnswerRevisionListSchema,
+  AnswerRevisionSchema,
+  RevisionChangeSchema,
+} from "./api/revisions.ts";
+export type {
+  EscalateRegradeRequest,
+  NewRegradeRequest,
+  RegradeRequest,
+  RegradeRequestList,
+  RegradeRequestQueue,
+  RegradeRequestScore,
+  RegradeRequestStatus,
+  ResolveRegradeRequest,
+  StaffRegradeRequest,
+} from "./api/regrade-requests.ts";
+export {
+  EscalateRegradeRequestSchema,
+  NewRegradeRequestSchema,
+  REGRADE_MESSAGE_MAX,
+  RegradeRequestListSchema,
+  RegradeRequestQueueSchema,
+  RegradeRequestSchema,
+  RegradeRequestScoreSchema,
+  RegradeRequestStatusSchema,
+  ResolveRegradeRequestSchema,
+  StaffRegradeRequestSchema,
+} from "./api/regrade-requests.ts";
+export type {
+  AnswerGroup,
+  CheckedValue,
+  GradingAnswer,
+  GradingStudent,
+  GroupScoreInput,
+  GroupScoreResult,
+  QuestionQueue,
+  QueueItem,
+} from "./api/grading-queue.ts";
+export {
+  AnswerGroupSchema,
+  CheckedValueSchema,
+  GradingAnswerSchema,
+  GradingStudentSchema,
+  GroupScoreInputSchema,
+  GroupScoreResultSchema,
+  QuestionQueueSchema,
+  QueueItemSchema,
+} from "./api/grading-queue.ts";
+export type {
+  GradingOverview,
+  OverviewCell,
+  OverviewCellState,
+  OverviewQuestion,
+  OverviewStudent,
+  QuestionReleaseResult,
+  ReleasePermission,
+  ReleaseReply,
+  TaReleaseSetting,
+} from "./api/grading-overview.ts";
+export {
+  GradingOverviewQuerySchema,
+  GradingOverviewSchema,
+  OverviewCellSchema,
+  OverviewCellStateSchema,
+  OverviewQuestionSchema,
+  OverviewStudentSchema,
+  QuestionReleaseResultSchema,
+  ReleaseAuditSchema,
+  ReleasePermissionSchema,
+  ReleaseReplySchema,
+  REVIEWED_STATES,
+  TaReleaseSettingSchema,
+} from "./api/grading-overview.ts";
+export type { GradeDeliveryList, GradeDeliveryStudent } from "./api/grade-deliveries.ts";
+export {
+  DeliveryOutcomeSchema,
+  GradeDeliveryListSchema,
+  GradeDeliveryRetrySchema,
+  GradeDeliveryStudentSchema,
+} from "./api/grade-deliveries.ts";

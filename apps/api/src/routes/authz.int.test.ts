@@ -25,10 +25,19 @@ interface Ids {
   jobB: string;
   regradeToApply: string;
   regradeToCancel: string;
+  /** Rubric items of q1 (one to edit, one to remove) and comments of q1 (one to use, one to delete). */
+  rubricItem: string;
+  rubricItemToDelete: string;
+  commentToUse: string;
+  commentToDelete: string;
+  /** Regrade requests on B's attempt: one open (to escalate), one escalated (for an instructor to resolve). */
+  requestOpen: string;
+  requestEscalated: string;
 }
 
 interface Rule {
   path: (ids: Ids) => string;
+  /** The request body, or a function of the fixture's ids for a body that names them. */
   body?: unknown;
   /** Expected status per actor, in ACTORS order. */
   expect: [number, number, number, number, number, number, number];
@@ -98,10 +107,11 @@ const RULES: Record<string, Rule> = {
     path: (i) => `/api/attempts/${i.attemptB}/questions/q6/images/student.png`,
     expect: [401, 404, 403, 200, 200, 404, 404],
   },
+  // TAs release only where the course's instructor lets them (Course.taCanRelease, off in this course).
   "post /placements/:placementId/release": {
     path: (i) => `/api/placements/${i.placementX}/release`,
     body: {},
-    expect: [401, 403, 403, 200, 200, 403, 404],
+    expect: [401, 403, 403, 403, 200, 403, 404],
   },
   "get /attempts/:attemptId": {
     path: (i) => `/api/attempts/${i.attemptA}`,
@@ -127,7 +137,7 @@ const RULES: Record<string, Rule> = {
   },
   "post /attempts/:attemptId/release": {
     path: (i) => `/api/attempts/${i.attemptB}/release`,
-    expect: [401, 403, 403, 200, 200, 403, 404],
+    expect: [401, 403, 403, 403, 200, 403, 404],
   },
   "get /placements/:placementId/grading": {
     path: (i) => `/api/placements/${i.placementX}/grading`,
@@ -144,6 +154,76 @@ const RULES: Record<string, Rule> = {
   "get /attempts/:attemptId/questions/:questionId/history": {
     path: (i) => `/api/attempts/${i.attemptB}/questions/q1/history`,
     expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "get /placements/:placementId/questions/:questionId/queue": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/queue`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "get /placements/:placementId/questions/:questionId/answers/:attemptId": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/answers/${i.attemptB}`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  // q2 is a choice question, scored in full at submit: there is a score to accept.
+  "post /placements/:placementId/questions/:questionId/answers/:attemptId/accept": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q2/answers/${i.attemptB}/accept`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "post /placements/:placementId/questions/:questionId/group-score": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/group-score`,
+    body: (i: Ids) => ({ attemptIds: [i.attemptB], score: { points: 40 } }),
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "get /placements/:placementId/questions/:questionId/rubric-items": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/rubric-items?attemptIds=${i.attemptB}`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  // Before any item is added, so the order names every item of q1.
+  "put /placements/:placementId/questions/:questionId/rubric-items/order": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/rubric-items/order`,
+    body: (i: Ids) => ({ itemIds: [i.rubricItemToDelete, i.rubricItem] }),
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  // TAs add items while grading; only instructors change existing ones (and so re-score).
+  "post /placements/:placementId/questions/:questionId/rubric-items": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/rubric-items`,
+    body: { points: 2, description: "Mentions opacity", graderNote: "secret note" },
+    expect: [401, 403, 403, 201, 201, 403, 404],
+  },
+  "post /placements/:placementId/questions/:questionId/rubric-scores": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/rubric-scores`,
+    body: (i: Ids) => ({ attemptIds: [i.attemptB], itemIds: [i.rubricItem] }),
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "get /placements/:placementId/rubric-items/:itemId/rescore-preview": {
+    path: (i) => `/api/placements/${i.placementX}/rubric-items/${i.rubricItem}/rescore-preview?points=3`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "post /placements/:placementId/rubric-items/:itemId/versions": {
+    path: (i) => `/api/placements/${i.placementX}/rubric-items/${i.rubricItem}/versions`,
+    body: { expectedVersion: 1, points: 3, reason: "worth more" },
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "delete /placements/:placementId/rubric-items/:itemId": {
+    path: (i) => `/api/placements/${i.placementX}/rubric-items/${i.rubricItemToDelete}`,
+    expect: [401, 403, 403, 403, 204, 403, 404],
+  },
+  "get /placements/:placementId/questions/:questionId/comments": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/comments`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "post /placements/:placementId/questions/:questionId/comments": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/comments`,
+    body: { text: "Name the technique." },
+    expect: [401, 403, 403, 201, 201, 403, 404],
+  },
+  "post /placements/:placementId/comments/:commentId/use": {
+    path: (i) => `/api/placements/${i.placementX}/comments/${i.commentToUse}/use`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  // The TA deletes it; for the instructor after the TA it is gone.
+  "delete /placements/:placementId/comments/:commentId": {
+    path: (i) => `/api/placements/${i.placementX}/comments/${i.commentToDelete}`,
+    expect: [401, 403, 403, 204, 404, 403, 404],
   },
   "get /placements/:placementId/regrades": {
     path: (i) => `/api/placements/${i.placementX}/regrades`,
@@ -174,6 +254,59 @@ const RULES: Record<string, Rule> = {
   "post /placements/:placementId/grade-deliveries/retry": {
     path: (i) => `/api/placements/${i.placementX}/grade-deliveries/retry`,
     expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "get /placements/:placementId/grading-overview": {
+    path: (i) => `/api/placements/${i.placementX}/grading-overview`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "post /placements/:placementId/questions/:questionId/release": {
+    path: (i) => `/api/placements/${i.placementX}/questions/q1/release`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "get /course/ta-release": { path: () => "/api/course/ta-release", expect: [401, 403, 403, 403, 200, 403, 200] },
+  "put /course/ta-release": {
+    path: () => "/api/course/ta-release",
+    body: { taCanRelease: false },
+    expect: [401, 403, 403, 403, 200, 403, 200],
+  },
+  "get /placements/:placementId/exports/scores.csv": {
+    path: (i) => `/api/placements/${i.placementX}/exports/scores.csv`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "get /placements/:placementId/exports/gradebook.csv": {
+    path: (i) => `/api/placements/${i.placementX}/exports/gradebook.csv`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  // B's attempt is released by now (the release rules above): B may ask about it, nobody else.
+  "post /attempts/:attemptId/regrade-requests": {
+    path: (i) => `/api/attempts/${i.attemptB}/regrade-requests`,
+    body: { questionId: "q2", message: "Please look again." },
+    expect: [401, 404, 201, 403, 403, 404, 403],
+  },
+  "get /attempts/:attemptId/regrade-requests": {
+    path: (i) => `/api/attempts/${i.attemptB}/regrade-requests`,
+    expect: [401, 404, 200, 200, 200, 404, 404],
+  },
+  "get /placements/:placementId/regrade-requests": {
+    path: (i) => `/api/placements/${i.placementX}/regrade-requests`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  // The TA escalates it; for the instructor after the TA it is no longer open.
+  "post /regrade-requests/:requestId/escalate": {
+    path: (i) => `/api/regrade-requests/${i.requestOpen}/escalate`,
+    body: { note: "Yours to judge." },
+    expect: [401, 403, 403, 200, 409, 403, 404],
+  },
+  // Escalated: instructors only.
+  "post /regrade-requests/:requestId/resolve": {
+    path: (i) => `/api/regrade-requests/${i.requestEscalated}/resolve`,
+    body: { reply: "Looked again; the score stands." },
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  // A's saves of q2 (the save rule above) are its revisions.
+  "get /attempts/:attemptId/questions/:questionId/revisions": {
+    path: (i) => `/api/attempts/${i.attemptA}/questions/q2/revisions`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
   },
   "get /roster": { path: () => "/api/roster", expect: [401, 403, 403, 200, 200, 403, 200] },
   // These test courses were not launched from an LMS, so there is no roster service to ask.
@@ -231,7 +364,7 @@ const RULES: Record<string, Rule> = {
   "delete /session": { path: () => "/api/session", expect: [401, 204, 204, 204, 204, 204, 204] },
 };
 
-const SECRET_KEYS = new Set(["correct", "rubric", "reference", "graderNotes", "authorNote", "guidance"]);
+const SECRET_KEYS = new Set(["correct", "rubric", "reference", "graderNotes", "graderNote", "authorNote", "guidance"]);
 
 function secretKeys(value: unknown, path = "", out: string[] = []): string[] {
   if (Array.isArray(value)) value.forEach((v, i) => secretKeys(v, `${path}[${i}]`, out));
@@ -303,8 +436,43 @@ beforeAll(async () => {
     jobB: job.id,
     regradeToApply: (await regrade()).id,
     regradeToCancel: (await regrade()).id,
+    ...(await rubricFixtures(x.placementId)),
+    ...(await regradeRequestFixtures(x.placementId, attemptB.id)),
   };
 });
+
+/** Two rubric items and two comments of q1 in the placement, made directly (their own routes are under test). */
+async function rubricFixtures(placementId: string) {
+  const db = server.ctx.db();
+  const item = async (position: number) => {
+    const row = await db.rubricItem.create({
+      data: { resourceLinkId: placementId, questionId: "q1", position, points: 1, description: `Item ${position}` },
+    });
+    await db.rubricItemVersion.create({
+      data: { itemId: row.id, version: 1, points: 1, description: row.description, graderNote: "" },
+    });
+    return row.id;
+  };
+  const comment = async (text: string) =>
+    (await db.gradingComment.create({ data: { resourceLinkId: placementId, questionId: "q1", text } })).id;
+  return {
+    rubricItem: await item(0),
+    rubricItemToDelete: await item(1),
+    commentToUse: await comment("Use me."),
+    commentToDelete: await comment("Delete me."),
+  };
+}
+/** Two regrade requests on B's attempt, made directly (their own routes are under test). */
+async function regradeRequestFixtures(placementId: string, attemptId: string) {
+  const db = server.ctx.db();
+  const request = async (questionId: string, status: "open" | "escalated") =>
+    (
+      await db.regradeRequest.create({
+        data: { resourceLinkId: placementId, attemptId, questionId, message: "Please look again.", status },
+      })
+    ).id;
+  return { requestOpen: await request("q3", "open"), requestEscalated: await request("q1", "escalated") };
+}
 afterAll(async () => {
   await server?.close();
   rmSync(dataDir, { recursive: true, force: true });
@@ -320,7 +488,8 @@ describe("authorization", () => {
     const [method] = _route.split(" ") as [string];
     const got: number[] = [];
     for (const actor of ACTORS) {
-      const res = await actors[actor].call(method.toUpperCase(), rule.path(ids), rule.body);
+      const body = typeof rule.body === "function" ? (rule.body as (i: Ids) => unknown)(ids) : rule.body;
+      const res = await actors[actor].call(method.toUpperCase(), rule.path(ids), body);
       got.push(res.status);
       if (res.status >= 400) {
         const { error } = res.body as { error: { code: unknown; message: unknown } };

@@ -7,7 +7,7 @@ import {
   GradingStatusSchema,
   QuestionIdSchema,
   RegradeListSchema,
-  RegradeRequestSchema,
+  NewRegradeSchema,
   RegradeSchema,
   RetryResultSchema,
   ScoreHistorySchema,
@@ -119,7 +119,7 @@ export function gradingRoutes(ctx: AppContext): Router {
     summary: "Preview a regrade of one question (or all) with a quiz version's rubrics and keys; nothing changes yet",
     access: STAFF,
     params: Placement,
-    body: RegradeRequestSchema,
+    body: NewRegradeSchema,
     responses: { 201: RegradeSchema },
     errors: [400, 404],
     handler: async ({ auth, params, body }) => {
@@ -178,7 +178,7 @@ export function gradingRoutes(ctx: AppContext): Router {
     path: "/attempts/:attemptId/questions/:questionId/images/:name.png",
     tag: "grading",
     summary: "One of the grader's images of an answer: the student's render, the reference, or their difference",
-    description: "Staff always; the attempt's student once the scores are released. `?v=` names the content.",
+    description: "Staff always; the attempt's student once the question's score is released. `?v=` names the content.",
     access: ["student", "ta", "instructor"],
     params: ImageParams,
     query: ImageQuery,
@@ -195,12 +195,13 @@ export function gradingRoutes(ctx: AppContext): Router {
     res: Response,
   ): Promise<{ status: 200; body: undefined }> {
     const attempt = await attemptFor(db(), auth, p.attemptId);
-    if (!isStaff(auth) && !attempt.releasedAt)
-      throw forbidden("The grader's images are shown with your scores, once they are released.");
     const score = await db().questionScore.findUnique({
       where: { attemptId_questionId: { attemptId: attempt.id, questionId: p.questionId } },
-      select: { images: true },
+      select: { images: true, releasedAt: true },
     });
+    // A question released on its own (dashboard/release.ts) shows its images with its score.
+    if (!isStaff(auth) && !attempt.releasedAt && !score?.releasedAt)
+      throw forbidden("The grader's images are shown with your scores, once they are released.");
     const hash = parseStoredImages(score?.images)?.[p.name];
     const image = hash ? await db().gradingImage.findUnique({ where: { hash }, select: { png: true } }) : null;
     if (!hash || !image) throw notFound("The grader has no such image of this answer.");

@@ -2,6 +2,10 @@
 import { Router } from "express";
 import type { AppContext } from "../context.ts";
 import { attemptRoutes } from "./attempts.ts";
+import { dashboardOverviewRoutes } from "./dashboard-overview.ts";
+import { dashboardQuestionRoutes } from "./dashboard-questions.ts";
+import { dashboardRequestRoutes } from "./dashboard-requests.ts";
+import { dashboardRubricRoutes } from "./dashboard-rubric.ts";
 import { datasetRoutes } from "./datasets.ts";
 import { devSignInRoutes } from "./dev-sign-in.ts";
 import { gradingRoutes } from "./grading.ts";
@@ -26,5 +30,9 @@ export function apiRoutes(ctx: AppContext): Router {
   router.use(renderRoutes(ctx));
   router.use(datasetRoutes(ctx));
   router.use(ltiApiRoutes(ctx));
+  router.use(dashboardOverviewRoutes(ctx));
+  router.use(dashboardQuestionRoutes(ctx));
+  router.use(dashboardRequestRoutes(ctx));
+  router.use(dashboardRubricRoutes(ctx));
   return router;
 }

@@ -10,6 +10,9 @@ export const ROUTES = [
   { name: "sign-in", path: "/sign-in" },
   { name: "quiz", path: "/quiz/:placementId" },
   { name: "placement-settings", path: "/placements/:placementId/settings" },
+  { name: "regrade-requests", path: "/placements/:placementId/regrade-requests" },
+  { name: "grading-overview", path: "/placements/:placementId/grading" },
+  { name: "question-grading", path: "/placements/:placementId/grading/:questionId" },
 ] as const;
 
 export type RouteName = (typeof ROUTES)[number]["name"] | "not-found";
@@ -58,3 +61,10 @@ export function studyPath(datasetId?: string | null, query = ""): string {
 }
 
 export const quizPath = (placementId: string) => `/quiz/${encodeURIComponent(placementId)}`;
+
+/** The grading overview of a placement (apps/web/src/grading/overview/). */
+export const gradingOverviewPath = (placementId: string) => `/placements/${encodeURIComponent(placementId)}/grading`;
+
+/** Students' regrade requests of a placement, for staff (apps/web/src/grading/requests/). */
+export const regradeRequestsPath = (placementId: string) =>
+  `/placements/${encodeURIComponent(placementId)}/regrade-requests`;
