@@ -16,6 +16,7 @@ import { SettingsForm } from "./SettingsForm.tsx";
 import { usePlacementAdmin } from "./use-placement-admin.ts";
 import "../quiz/quiz.css";
 import "./placements.css";
+import { StaffPageError } from "./StaffPageError.tsx";
 
 export default function SettingsPage({ placementId }: { placementId: string }) {
   const { state, update, reloadAttempts, refreshNotice } = usePlacementAdmin(placementId);
@@ -31,16 +32,11 @@ export default function SettingsPage({ placementId }: { placementId: string }) {
     );
   if (state.status === "error")
     return (
-      <main id="main" className="vv-page vv-admin">
-        <h1>The quiz settings could not be opened</h1>
-        <p role="alert">{state.message}</p>
-        {state.httpStatus === 401 && (
-          <p>
-            Open the quiz from your course in the LMS, or <a href="/sign-in">sign in</a> as an instructor or TA.
-          </p>
-        )}
-        {state.httpStatus === 403 && <p>This page is for the course's instructors and teaching assistants.</p>}
-      </main>
+      <StaffPageError
+        title="The quiz settings could not be opened"
+        message={state.message}
+        httpStatus={state.httpStatus}
+      />
     );
   const { data } = state;
   const instructor = data.session.role === "instructor";

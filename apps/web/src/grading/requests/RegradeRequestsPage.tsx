@@ -6,6 +6,7 @@ import type { Quiz, RegradeRequestQueue, SessionInfo, StaffRegradeRequest } from
 import { useCallback, useEffect, useId, useMemo, useState } from "react";
 import { formatPoints } from "../../lib/format/numbers.ts";
 import { questionTitles } from "../../placements/question-titles.ts";
+import { StaffPageError } from "../../placements/StaffPageError.tsx";
 import { fetchQuizForStaff, fetchSessionInfo } from "../../quiz/api/quiz-api.ts";
 import { Link } from "../../router/router.tsx";
 import { formatInstant } from "../../quiz/intro/format-settings.ts";
@@ -66,19 +67,13 @@ export default function RegradeRequestsPage({ placementId }: { placementId: stri
     );
   if (state.status === "error")
     return (
-      <main id="main" className="vv-page vv-admin vv-requests">
-        <h1>The regrade requests could not be opened</h1>
-        <p role="alert">{state.message}</p>
-        {state.httpStatus === 401 && (
-          <p>
-            Open the quiz from your course in the LMS, or <a href="/sign-in">sign in</a> as an instructor or TA.
-          </p>
-        )}
-        {state.httpStatus === 403 && <p>This page is for the course&apos;s instructors and teaching assistants.</p>}
-        <button type="button" className="vv-button" onClick={() => void load()}>
-          Try again
-        </button>
-      </main>
+      <StaffPageError
+        title="The regrade requests could not be opened"
+        message={state.message}
+        httpStatus={state.httpStatus}
+        className="vv-page vv-admin vv-requests"
+        onRetry={() => void load()}
+      />
     );
 
   const { queue, session } = state;
