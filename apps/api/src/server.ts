@@ -16,6 +16,7 @@ import type { Logger } from "./logger.ts";
 import { startLti } from "./lti/start.ts";
 import { startDeadlineSweeper } from "./quiz/sweeper.ts";
 import { defaultQuizDir, syncQuizzes } from "./quiz/sync.ts";
+import { loadInstalledSurveys } from "./survey/load-surveys.ts";
 
 export interface RunningServer {
   url: string;
@@ -52,6 +53,7 @@ export async function startServer(config: Config, log: Logger): Promise<RunningS
     }
     db = createDb(databaseUrl, dbOptionsOf(config, log));
     await syncQuizzes(db, defaultQuizDir, log);
+    loadInstalledSurveys(log);
     ctx.attachDb(db);
     const sweeper = startDeadlineSweeper(db, log);
     const lti = await startLti(db, log, {

@@ -12,6 +12,7 @@ import {
 import type { Auth } from "../auth/session.ts";
 import type { Db } from "../db/client.ts";
 import { conflict } from "../http/errors.ts";
+import { assertSurveyAllowsStart } from "../survey/placement-survey.ts";
 import { attemptColumns, attemptFor, type AttemptRow, type PlacementRow } from "./access.ts";
 import { answerRecord } from "./answers-read.ts";
 import { keyRevealedTo, releasedResults } from "./results.ts";
@@ -74,6 +75,7 @@ export async function startAttempt(
     const attempts = await attemptsOf(db, placement.id, auth.userId);
     const running = attempts.find((a) => a.status === "in_progress");
     if (running) return { attempt: running, created: false };
+    await assertSurveyAllowsStart(db, placement.id, auth.userId);
     const { settings, quizVersionId } = await placementSettings(db, placement);
     const accommodation = await db.accommodation.findUnique({
       where: { resourceLinkId_userId: { resourceLinkId: placement.id, userId: auth.userId } },

@@ -57,6 +57,18 @@ function locate(doc: Document, path: readonly PropertyKey[], atKey = false): num
 
 /** Parses and validates one quiz file; throws QuizFileError listing every problem found. */
 export function parseQuizYaml(text: string, file: string): Quiz {
+  return parseYamlFile(text, file, safeMigrateQuiz);
+}
+
+type Validated<T> =
+  | { success: true; data: T }
+  | { success: false; error: { issues: readonly { path: readonly PropertyKey[]; message: string }[] } };
+
+/**
+ * Parses one YAML file and validates it with `validate` (a zod safeParse), reporting syntax errors, schema issues
+ * and keys the schema does not name at their line and column. Quizzes and surveys (survey/load-surveys.ts) share it.
+ */
+export function parseYamlFile<T>(text: string, file: string, validate: (raw: unknown) => Validated<T>): T {
   const lines = new LineCounter();
   const doc = parseDocument(text, { lineCounter: lines, prettyErrors: false, uniqueKeys: true, merge: true });
   const at = (offset: number) => lines.linePos(offset);
@@ -74,7 +86,7 @@ export function parseQuizYaml(text: string, file: string): Quiz {
   } catch (err) {
     throw new QuizFileError([{ file, line: 1, column: 1, path: "", message: String(err) }]);
   }
-  const result = safeMigrateQuiz(raw);
+  const result = validate(raw);
   if (result.success) {
     // zod drops keys its schemas do not name; for an author that is a typo or a misplaced field, so say so.
     const unknown = droppedKeys(raw, result.data, []);

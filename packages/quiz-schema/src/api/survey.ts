@@ -52,6 +52,8 @@ export const SurveyViewSchema = z.object({
   responded: z.boolean(),
   /** The survey is open: not closed, and (named) answers may still be edited, (anonymous) not yet sent. */
   open: z.boolean(),
+  /** Position "after" and the signed-in student has no submitted attempt yet: it can be read, not yet sent. */
+  needsSubmittedAttempt: z.boolean().default(false),
   /** A named survey's own answers; always null for anonymous ones, which nobody can read back. */
   myAnswers: SurveyAnswersSchema.nullable(),
 });

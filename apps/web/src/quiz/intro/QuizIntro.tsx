@@ -8,6 +8,8 @@ import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
 import { QuizNotices } from "../player/QuizNotices.tsx";
 import { formatInstant, formatMinutes, revealAnswersText } from "./format-settings.ts";
+import { SurveyNotice } from "../../survey/SurveyNotice.tsx";
+import { surveyStartBlocker, useSurveyView } from "../../survey/use-survey-view.ts";
 
 export function QuizFacts({ placement }: { placement: Placement }) {
   const s = placement.settings;
@@ -54,9 +56,15 @@ export function QuizIntro() {
   const placement = useQuiz((s) => s.placement);
   const starting = useQuiz((s) => s.starting);
   const session = useQuizSession();
+  // Students only: staff have no survey to answer here.
+  const survey = useSurveyView(placement && placement.me !== undefined ? placement.id : null).state;
   if (!placement) return null;
   const staff = placement.me === undefined;
+  const surveyView = survey.status === "ready" ? survey.view : null;
   const blocker = startBlocker(placement);
+  // A required survey before the quiz: its notice (with the link) stands where the Start button would. The button
+  // waits for the survey's view, so it never offers a start the server would refuse.
+  const surveyFirst = surveyStartBlocker(surveyView);
   return (
     <main id="main" className="vv-page vv-quiz-page vv-quiz-intro">
       <h1>{placement.title}</h1>
@@ -77,9 +85,10 @@ export function QuizIntro() {
             Every change you make is saved as you go. You can leave and come back on any device until you submit
             {placement.settings.timeLimitMinutes !== null && " (the clock keeps running while you are away)"}.
           </p>
+          <SurveyNotice placementId={placement.id} view={surveyView} where="start" />
           {blocker ? (
             <p role="status">{blocker}</p>
-          ) : (
+          ) : surveyFirst || survey.status === "loading" ? null : (
             <p>
               <button
                 type="button"

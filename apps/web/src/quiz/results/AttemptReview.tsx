@@ -22,6 +22,8 @@ import { AnswerSummary } from "./AnswerSummary.tsx";
 import { Markdown } from "../text/Markdown.tsx";
 import { RegradeRequestPanel } from "./RegradeRequestPanel.tsx";
 import { useRegradeRequests, type RequestsState } from "./use-regrade-requests.ts";
+import { SurveyNotice } from "../../survey/SurveyNotice.tsx";
+import { useSurveyView } from "../../survey/use-survey-view.ts";
 
 const points = formatPoints;
 
@@ -157,6 +159,7 @@ export function AttemptReview() {
   const starting = useQuiz((s) => s.starting);
   const session = useQuizSession();
   const regrade = useRegradeRequests(view?.attempt.id ?? "", (view?.results ?? null) !== null);
+  const survey = useSurveyView(placement && placement.me !== undefined ? placement.id : null).state;
   if (!view) return null;
   const { attempt, quiz, results } = view;
   const byQuestion = new Map(results?.questions.map((r) => [r.questionId, r]) ?? []);
@@ -171,6 +174,9 @@ export function AttemptReview() {
       </h1>
       <QuizNotices />
       <Status attempt={attempt} releasePolicy={placement?.settings.releasePolicy ?? "hold"} />
+      {placement && (
+        <SurveyNotice placementId={placement.id} view={survey.status === "ready" ? survey.view : null} where="review" />
+      )}
       <div className="vv-review__actions">
         {attempt.releasedAt === null && (
           <button type="button" className="vv-button" onClick={() => void session.review(attempt.id)}>
