@@ -1,5 +1,6 @@
-// What the test LMS knows: the tool registered with it, courses, people, links (resource links made from the
-// tool's deep-linking responses), line items, the scores it accepted, and the launches in flight.
+// What the test LMS knows: the tool registered with it, courses, people, groups and group sets (Course Groups
+// Service 1.0), links (resource links made from the tool's deep-linking responses), line items, the scores it
+// accepted, and the launches in flight.
 import { randomUUID } from "node:crypto";
 
 export const ROLE = {
@@ -22,6 +23,22 @@ export interface LmsCourse {
   label: string;
   /** user id -> LTI roles in this course */
   members: Map<string, string[]>;
+  groupSets: LmsGroupSet[];
+  groups: LmsGroup[];
+}
+
+export interface LmsGroupSet {
+  id: string;
+  name: string;
+}
+
+export interface LmsGroup {
+  id: string;
+  name: string;
+  /** The sets it belongs to (Course Groups Service 1.0 `set_ids`); empty for a group in none. */
+  setIds: string[];
+  /** User ids. */
+  members: Set<string>;
 }
 
 export interface LmsLink {
@@ -100,13 +117,37 @@ export class LmsModel {
   }
 
   addCourse(title: string, label = title.slice(0, 8).toUpperCase()): LmsCourse {
-    const course = { id: `c-${randomUUID()}`, title, label, members: new Map<string, string[]>() };
+    const course: LmsCourse = {
+      id: `c-${randomUUID()}`,
+      title,
+      label,
+      members: new Map<string, string[]>(),
+      groupSets: [],
+      groups: [],
+    };
     this.courses.set(course.id, course);
     return course;
   }
 
   enroll(course: LmsCourse, user: LmsUser, roles: string[]): void {
     course.members.set(user.id, roles);
+  }
+
+  addGroupSet(course: LmsCourse, name: string): LmsGroupSet {
+    const set = { id: `gs-${randomUUID()}`, name };
+    course.groupSets.push(set);
+    return set;
+  }
+
+  addGroup(course: LmsCourse, name: string, sets: LmsGroupSet[] = [], members: LmsUser[] = []): LmsGroup {
+    const group = {
+      id: `g-${randomUUID()}`,
+      name,
+      setIds: sets.map((s) => s.id),
+      members: new Set(members.map((m) => m.id)),
+    };
+    course.groups.push(group);
+    return group;
   }
 
   addLink(courseId: string, link: Omit<LmsLink, "id" | "courseId">): LmsLink {

@@ -2,7 +2,8 @@
 // the tool talks to. It signs real RS256 id_tokens with its own keys and serves their JWKS; runs the OIDC
 // authorization endpoint (Security Framework 5.1.1.2-3); registers a tool by LTI Dynamic Registration; issues
 // access tokens only for client assertions it verifies against the tool's JWKS (Security Framework 4.1); keeps line
-// items and scores (AGS 2.0) and a roster (NRPS 2.0, paged); verifies deep-linking responses (Deep Linking 2.0)
+// items and scores (AGS 2.0), a roster (NRPS 2.0, paged) and groups (Course Groups Service 1.0, offered in
+// launches only to a tool registered with its scope); verifies deep-linking responses (Deep Linking 2.0)
 // and turns their items into course links; and embeds launches in an iframe with platform storage.
 import { randomBytes, randomUUID } from "node:crypto";
 import { createServer, type IncomingMessage, type Server, type ServerResponse } from "node:http";
@@ -145,6 +146,14 @@ export async function startTestLms(options: { host?: string; port?: number } = {
         ...(link?.lineItemId && { lineitem: `${url}/api/courses/${course.id}/lineitems/${link.lineItemId}` }),
       },
     };
+    const groupsScope = "https://purl.imsglobal.org/spec/lti-gs/scope/contextgroup.readonly";
+    if (tool.scopes.includes(groupsScope))
+      claims["https://purl.imsglobal.org/spec/lti-gs/claim/groupsservice"] = {
+        scope: [groupsScope],
+        context_groups_url: `${url}/api/courses/${course.id}/groups`,
+        context_group_sets_url: `${url}/api/courses/${course.id}/group-sets`,
+        service_versions: ["1.0"],
+      };
     if (launch.kind === "resource" && link) {
       claims["https://purl.imsglobal.org/spec/lti/claim/message_type"] = "LtiResourceLinkRequest";
       claims["https://purl.imsglobal.org/spec/lti/claim/resource_link"] = { id: link.id, title: link.title };

@@ -1,7 +1,9 @@
 // The test LMS's LTI Advantage services: the OAuth 2 token endpoint (Security Framework 4.1: client credentials with
 // a JWT assertion verified against the tool's JWKS, a jti used once), line items and scores (AGS 2.0, each with its
-// media type and scope; like Moodle, a score must be newer than the last one) and the roster (NRPS 2.0, two members
-// a page, Link rel="next").
+// media type and scope; like Moodle, a score must be newer than the last one), the roster (NRPS 2.0, two members
+// a page, Link rel="next") and the groups (Course Groups Service 1.0: the group sets and groups containers, two a
+// page, the groups endpoint's `user_id` filter, and each member's `group_enrollments` in the roster when asked
+// with `groups=true` by a token that has the groups scope).
 import { randomBytes } from "node:crypto";
 import type { IncomingMessage, ServerResponse } from "node:http";
 import { createRemoteJWKSet, jwtVerify } from "jose";
@@ -14,12 +16,15 @@ const SCOPE = {
   lineItemReadonly: "https://purl.imsglobal.org/spec/lti-ags/scope/lineitem.readonly",
   score: "https://purl.imsglobal.org/spec/lti-ags/scope/score",
   memberships: "https://purl.imsglobal.org/spec/lti-nrps/scope/contextmembership.readonly",
+  groups: "https://purl.imsglobal.org/spec/lti-gs/scope/contextgroup.readonly",
 };
 const MEDIA = {
   lineItem: "application/vnd.ims.lis.v2.lineitem+json",
   container: "application/vnd.ims.lis.v2.lineitemcontainer+json",
   score: "application/vnd.ims.lis.v1.score+json",
   members: "application/vnd.ims.lti-nrps.v2.membershipcontainer+json",
+  groups: "application/vnd.ims.lti-gs.v1.contextgroupcontainer+json",
+  groupSets: "application/vnd.ims.lti-gs.v1.contextgroupsetcontainer+json",
 };
 const PAGE_SIZE = 2;
 
@@ -44,9 +49,11 @@ export function serviceRoutes(c: ServiceContext) {
     return jwks.set;
   };
 
-  /** The bearer token's scopes, or an error sent (401 no or bad token, 403 missing scope). */
+  const tokenOf = (req: IncomingMessage) => tokens.get((req.headers.authorization ?? "").replace(/^Bearer /, ""));
+
+  /** Whether the bearer token may use the service, or an error sent (401 no or bad token, 403 missing scope). */
   function authorize(req: IncomingMessage, res: ServerResponse, anyOf: string[]): boolean {
-    const t = tokens.get((req.headers.authorization ?? "").replace(/^Bearer /, ""));
+    const t = tokenOf(req);
     if (!t || t.until < Date.now()) {
       sendJson(res, 401, { error: "invalid_token" });
       return false;
@@ -194,9 +201,12 @@ export function serviceRoutes(c: ServiceContext) {
       }
       const all = [...course.members.entries()];
       const start = Number(u.searchParams.get("offset") ?? 0);
+      const withGroups = u.searchParams.get("groups") === "true" && tokenOf(req)!.scopes.includes(SCOPE.groups);
       const members = all.slice(start, start + PAGE_SIZE).map(([userId, roles]) => {
         const user = c.model.users.get(userId)!;
+        const groupEnrollments = course.groups.filter((g) => g.members.has(userId)).map((g) => ({ group_id: g.id }));
         return {
+          ...(withGroups && { group_enrollments: groupEnrollments }),
           status: "Active",
           user_id: userId,
           name: user.name,
@@ -207,12 +217,51 @@ export function serviceRoutes(c: ServiceContext) {
         };
       });
       const headers: Record<string, string> = {};
-      if (start + PAGE_SIZE < all.length) headers["link"] = `<${c.url}${path}?offset=${start + PAGE_SIZE}>; rel="next"`;
+      if (start + PAGE_SIZE < all.length)
+        headers["link"] =
+          `<${c.url}${path}?offset=${start + PAGE_SIZE}${withGroups ? "&groups=true" : ""}>; rel="next"`;
       sendJson(
         res,
         200,
         { id: `${c.url}${path}`, context: { id: course.id, label: course.label, title: course.title }, members },
         MEDIA.members,
+        headers,
+      );
+      return true;
+    }
+    m = /^\/api\/courses\/([^/]+)\/(groups|group-sets)$/.exec(path);
+    if (m && req.method === "GET") {
+      if (!authorize(req, res, [SCOPE.groups])) return true;
+      const course = c.model.courses.get(m[1]!);
+      if (!course) {
+        sendJson(res, 404, { error: "no such course" });
+        return true;
+      }
+      const start = Number(u.searchParams.get("offset") ?? 0);
+      const userId = u.searchParams.get("user_id");
+      const isSets = m[2] === "group-sets";
+      const all = isSets
+        ? course.groupSets.map((s) => ({ id: s.id, name: s.name }))
+        : course.groups
+            .filter((g) => userId === null || g.members.has(userId))
+            .map((g) => ({ id: g.id, name: g.name, ...(g.setIds.length > 0 && { set_ids: g.setIds }) }));
+      const headers: Record<string, string> = {};
+      if (start + PAGE_SIZE < all.length) {
+        const next = new URLSearchParams({
+          offset: String(start + PAGE_SIZE),
+          ...(userId !== null && { user_id: userId }),
+        });
+        headers["link"] = `<${c.url}${path}?${next.toString()}>; rel="next"`;
+      }
+      const page = all.slice(start, start + PAGE_SIZE);
+      sendJson(
+        res,
+        200,
+        {
+          id: `${c.url}${path}`,
+          ...(isSets ? { sets: page } : { groups: page, ...(userId !== null && { user_id: userId }) }),
+        },
+        isSets ? MEDIA.groupSets : MEDIA.groups,
         headers,
       );
       return true;

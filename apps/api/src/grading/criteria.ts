@@ -39,7 +39,7 @@ export function parameterValue(p: RenderParams, name: RubricParameter): number {
 }
 
 /** The name of a parameter in the words of the control panel. */
-function parameterName(name: RubricParameter): string {
+export function parameterName(name: RubricParameter): string {
   const [group, field, part] = name.split(".") as [string, string | undefined, string | undefined];
   if (group === "samplingRate") return "The sampling rate";
   if (group === "isovalue") return "The isovalue";
@@ -97,6 +97,12 @@ function falloff(value: number, full: number, zero: number, points: number, high
   return round((points * (value - zero)) / (full - zero));
 }
 
+/** The transfer function's color (sRGB, 0-1) at a normalized value: what a `tf-color` criterion judges. */
+export function tfColorAt(p: RenderParams, value: number): [number, number, number] {
+  const [r, g, b] = evaluateTransfer(p.transferFunction, value);
+  return [r, g, b];
+}
+
 export function opacityStatistic(p: RenderParams, from: number, to: number, statistic: "max" | "min" | "mean"): number {
   const at = (v: number) => evaluateTransfer(p.transferFunction, v)[3];
   // Opacity is piecewise linear: its extremes lie at the range's ends or at nodes, and its mean is exact by
@@ -151,8 +157,7 @@ export function checkCriterion(c: RubricCriterion, p: RenderParams, similarity?:
       );
     }
     case "tf-color": {
-      const [r, g, b] = evaluateTransfer(p.transferFunction, c.value);
-      const dE = ciede2000(srgbToLab([r, g, b]), hexToLab(c.target));
+      const dE = ciede2000(srgbToLab(tfColorAt(p, c.value)), hexToLab(c.target));
       const zero = c.zeroCreditDeltaE ?? c.fullCreditDeltaE;
       const none = zero > c.fullCreditDeltaE ? `, and none are given from ΔE ${zero}` : "";
       return {

@@ -18,6 +18,7 @@ export const CLAIM = {
   deepLinkingSettings: "https://purl.imsglobal.org/spec/lti-dl/claim/deep_linking_settings",
   ags: "https://purl.imsglobal.org/spec/lti-ags/claim/endpoint",
   nrps: "https://purl.imsglobal.org/spec/lti-nrps/claim/namesroleservice",
+  groups: "https://purl.imsglobal.org/spec/lti-gs/claim/groupsservice",
 } as const;
 
 export const MESSAGE_TYPES = ["LtiResourceLinkRequest", "LtiDeepLinkingRequest"] as const;
@@ -176,6 +177,18 @@ export const NrpsClaimSchema = z.object({
 });
 export type NrpsClaim = z.infer<typeof NrpsClaimSchema>;
 
+/**
+ * Course Groups Service 1.0, the groupsservice claim: the context groups endpoint, the group sets endpoint when the
+ * platform has sets, and the scopes the tool may ask for.
+ */
+export const GroupsClaimSchema = z.object({
+  scope: z.array(z.string()).default([]),
+  context_groups_url: z.url(),
+  context_group_sets_url: z.url().optional(),
+  service_versions: z.array(z.string()).default(["1.0"]),
+});
+export type GroupsClaim = z.infer<typeof GroupsClaimSchema>;
+
 /** A launch as the rest of the tool sees it, every claim checked. */
 export interface Launch {
   messageType: MessageType;
@@ -192,6 +205,7 @@ export interface Launch {
   deepLinking: DeepLinkingSettings | null;
   ags: AgsClaim | null;
   nrps: NrpsClaim | null;
+  groups: GroupsClaim | null;
   toolPlatform: z.infer<typeof ToolPlatformClaimSchema> | null;
   launchPresentation: z.infer<typeof LaunchPresentationSchema> | null;
 }
@@ -309,6 +323,7 @@ export function parseLaunchClaims(payload: Record<string, unknown>, clientId: st
     deepLinking,
     ags: optional(AgsClaimSchema, payload[CLAIM.ags]),
     nrps: optional(NrpsClaimSchema, payload[CLAIM.nrps]),
+    groups: optional(GroupsClaimSchema, payload[CLAIM.groups]),
     toolPlatform: optional(ToolPlatformClaimSchema, payload[CLAIM.toolPlatform]),
     launchPresentation: optional(LaunchPresentationSchema, payload[CLAIM.launchPresentation]),
   };

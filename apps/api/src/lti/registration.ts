@@ -10,7 +10,7 @@ import type { Db } from "../db/client.ts";
 import { PlatformError, savePlatform, type PlatformView } from "./platforms.ts";
 import { guardedFetch, UnsafeFetchError, type FetchPolicy, type GuardedResponse } from "./safe-fetch.ts";
 import { safeJson } from "./services/token.ts";
-import { registrationRequest, TOOL_SCOPES } from "./tool-config.ts";
+import { OPTIONAL_TOOL_SCOPES, registrationRequest, TOOL_SCOPES } from "./tool-config.ts";
 import type { ToolUrls } from "./tool-url.ts";
 
 /** A platform's configuration and its registration reply are a few kilobytes; real ones answer in about a second. */
@@ -130,9 +130,10 @@ export async function fetchPlatformConfiguration(
 export const productFamilyOf = (c: PlatformConfiguration) =>
   c["https://purl.imsglobal.org/spec/lti-platform-configuration"]?.product_family_code ?? "";
 
-/** The scopes both sides support (a platform that lists none is asked for all). */
+/** The scopes both sides support (a platform that lists none is asked for all but the optional ones). */
 export function requestedScopes(c: PlatformConfiguration): string[] {
-  return c.scopes_supported ? TOOL_SCOPES.filter((s) => c.scopes_supported!.includes(s)) : [...TOOL_SCOPES];
+  const listed = c.scopes_supported;
+  return listed ? [...TOOL_SCOPES, ...OPTIONAL_TOOL_SCOPES].filter((s) => listed.includes(s)) : [...TOOL_SCOPES];
 }
 
 export async function registerWithPlatform(

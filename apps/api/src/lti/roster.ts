@@ -2,7 +2,8 @@
 // application/vnd.ims.lti-nrps.v2.membershipcontainer+json), paged with Link rel="next" (section 2.4.2), stored in
 // RosterMember for the placement settings page (accommodations). Members the platform no longer lists are marked
 // deleted, never removed (their grades stay meaningful). A staff launch refreshes it in the background, at most every
-// ROSTER_REFRESH_MS; staff can ask for a refresh at any time.
+// ROSTER_REFRESH_MS, and with it the course's LMS groups when the launch offers the Course Groups Service
+// (lti/groups.ts); staff can ask for a roster refresh at any time.
 import {
   DISPLAY_NAME_MAX,
   hasUnstorableCharacter,
@@ -13,6 +14,8 @@ import {
 import { z } from "zod";
 import type { AppContext } from "../context.ts";
 import type { Db } from "../db/client.ts";
+import type { GroupsClaim } from "./claims.ts";
+import { syncGroups } from "./groups.ts";
 import { mapRoles } from "./roles.ts";
 import { nextLink, safeJson, serviceCall, ServiceError, SCOPES } from "./services/token.ts";
 
@@ -166,7 +169,7 @@ const syncing = new Set<string>();
 /** After a staff launch of a course with a roster service: refresh it in the background if it is stale. */
 export function startRosterSync(
   ctx: Pick<AppContext, "db" | "log">,
-  launch: { courseId: string; role: CourseRole; launch: { nrps: unknown } },
+  launch: { courseId: string; role: CourseRole; launch: { nrps: unknown; groups?: GroupsClaim | null } },
 ): void {
   if (!launch.launch.nrps || launch.role === "student" || syncing.has(launch.courseId)) return;
   const db = ctx.db();
@@ -179,6 +182,13 @@ export function startRosterSync(
     if (c?.rosterSyncedAt && Date.now() - c.rosterSyncedAt.getTime() < ROSTER_REFRESH_MS) return;
     const n = await syncRoster(db, launch.courseId);
     ctx.log.info({ courseId: launch.courseId, members: n }, "roster synced from the LMS");
+    // The groups service's URLs come with each launch and are not stored, so only a launch can refresh groups.
+    const groups = launch.launch.groups;
+    if (groups)
+      await syncGroups(db, launch.courseId, groups).then(
+        (g) => ctx.log.info({ courseId: launch.courseId, ...g }, "groups synced from the LMS"),
+        (err: unknown) => ctx.log.warn({ err, courseId: launch.courseId }, "groups sync failed"),
+      );
   })()
     .catch((err: unknown) => ctx.log.warn({ err, courseId: launch.courseId }, "roster sync failed"))
     .finally(() => syncing.delete(launch.courseId));

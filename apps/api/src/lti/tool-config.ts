@@ -17,6 +17,13 @@ export const TOOL_SCOPES = [
   SCOPES.memberships,
 ];
 
+/**
+ * Scopes asked for only from a platform that lists them in `scopes_supported`: the Course Groups Service (for the
+ * statistics' LMS groupings, lti/groups.ts), which few platforms offer; the Canvas key and the Moodle page leave it
+ * out, as those platforms do not have it.
+ */
+export const OPTIONAL_TOOL_SCOPES = [SCOPES.contextGroups];
+
 /** The identity claims the tool wants (names for gradebooks and rosters, email to tell namesakes apart). */
 export const TOOL_CLAIMS = ["iss", "sub", "name", "given_name", "family_name", "email"];
 

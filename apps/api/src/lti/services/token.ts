@@ -11,6 +11,7 @@ export const SCOPES = {
   resultReadonly: "https://purl.imsglobal.org/spec/lti-ags/scope/result.readonly",
   score: "https://purl.imsglobal.org/spec/lti-ags/scope/score",
   memberships: "https://purl.imsglobal.org/spec/lti-nrps/scope/contextmembership.readonly",
+  contextGroups: "https://purl.imsglobal.org/spec/lti-gs/scope/contextgroup.readonly",
 } as const;
 
 const TIMEOUT_MS = 15_000;
