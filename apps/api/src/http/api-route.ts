@@ -26,6 +26,8 @@ type Schema = z.ZodType;
 export interface BinaryBody {
   binary: string;
   schema?: Schema;
+  /** Other media types the handler writes when the query asks for them (a CSV download of the same figures). */
+  alternatives?: readonly string[];
 }
 type Responses = Partial<Record<200 | 201 | 204, Schema | null | BinaryBody>>;
 type Out<S> = S extends Schema ? z.output<S> : undefined;

@@ -84,7 +84,14 @@ export function openApiDocument(
         const schema = declared.schema
           ? componentRef(declared.schema)
           : { type: "string", contentMediaType: declared.binary };
-        responses[status] = { description: "OK", content: { [declared.binary]: { schema } } };
+        const others = (declared.alternatives ?? []).map((type) => [
+          type,
+          { schema: { type: "string", contentMediaType: type } },
+        ]);
+        responses[status] = {
+          description: "OK",
+          content: { [declared.binary]: { schema }, ...Object.fromEntries(others) },
+        };
       } else
         responses[status] = declared
           ? { description: "OK", content: { "application/json": { schema: componentRef(declared) } } }

@@ -71,7 +71,7 @@ export const TestStatisticsSchema = z.object({
   histogram: HistogramSchema,
   /** PrairieLearn's "score per fifth": the mean percent of each fifth of the rows by total, lowest first. */
   fifths: z.array(z.number().nullable()),
-  /** Answers not yet scored (waiting for the grader or a person): left out; rows with one are counted as partial. */
+  /** Answers not yet final (waiting for the grader or a person): left out, their rows too from the test figures. */
   pendingAnswers: z.number().int(),
 });
 export type TestStatistics = z.output<typeof TestStatisticsSchema>;
