@@ -17,6 +17,8 @@ const SettingsPage = lazy(() => import("./placements/SettingsPage.tsx"));
 const RegradeRequestsPage = lazy(() => import("./grading/requests/RegradeRequestsPage.tsx"));
 const GradingOverviewPage = lazy(() => import("./grading/overview/GradingOverviewPage.tsx"));
 const QuestionGradingPage = lazy(() => import("./grading/question/QuestionGradingPage.tsx"));
+const StatisticsPage = lazy(() => import("./analytics/StatisticsPage.tsx"));
+const SurveyPage = lazy(() => import("./survey/SurveyPage.tsx"));
 
 interface PageDef {
   title: (route: RouteMatch) => string;
@@ -61,6 +63,14 @@ const PAGES: Record<RouteName, PageDef> = {
   "regrade-requests": {
     title: () => "Regrade requests · VolumeVisual",
     render: (r) => <RegradeRequestsPage key={r.params["placementId"]} placementId={r.params["placementId"] ?? ""} />,
+  },
+  "placement-statistics": {
+    title: () => "Statistics · VolumeVisual",
+    render: (r) => <StatisticsPage key={r.params["placementId"]} placementId={r.params["placementId"] ?? ""} />,
+  },
+  "placement-survey": {
+    title: () => "Survey · VolumeVisual",
+    render: (r) => <SurveyPage key={r.params["placementId"]} placementId={r.params["placementId"] ?? ""} />,
   },
   "not-found": { title: () => "Not found · VolumeVisual", render: () => <NotFound /> },
 };

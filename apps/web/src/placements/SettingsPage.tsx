@@ -5,7 +5,7 @@
 // hand and release; and regrades.
 import { useMemo } from "react";
 import { Link } from "../router/router.tsx";
-import { gradingOverviewPath, quizPath } from "../router/routes.ts";
+import { gradingOverviewPath, quizPath, statisticsPath } from "../router/routes.ts";
 import { AccommodationsSection } from "./AccommodationsSection.tsx";
 import { AttemptsSection } from "./AttemptsSection.tsx";
 import { AutomaticGradingSection } from "./grading/AutomaticGradingSection.tsx";
@@ -17,6 +17,7 @@ import { usePlacementAdmin } from "./use-placement-admin.ts";
 import "../quiz/quiz.css";
 import "./placements.css";
 import { StaffPageError } from "./StaffPageError.tsx";
+import { SurveySettingsSection } from "../survey/SurveySettingsSection.tsx";
 
 export default function SettingsPage({ placementId }: { placementId: string }) {
   const { state, update, reloadAttempts, refreshNotice } = usePlacementAdmin(placementId);
@@ -46,7 +47,8 @@ export default function SettingsPage({ placementId }: { placementId: string }) {
       <p className="vv-admin__lead">
         {data.quiz.title}: {data.placement.quiz.questionCount} questions, {data.placement.quiz.maxScore} points.{" "}
         <Link href={quizPath(placementId)}>The student&apos;s page</Link> ·{" "}
-        <Link href={gradingOverviewPath(placementId)}>Grading overview</Link>
+        <Link href={gradingOverviewPath(placementId)}>Grading overview</Link> ·{" "}
+        <Link href={statisticsPath(placementId)}>Statistics</Link>
         {!instructor && " · You are signed in as a teaching assistant: you can grade and release, not change settings."}
       </p>
       <SettingsForm
@@ -58,6 +60,7 @@ export default function SettingsPage({ placementId }: { placementId: string }) {
           void reloadAttempts();
         }}
       />
+      <SurveySettingsSection placementId={placementId} canEdit={instructor} />
       <AccommodationsSection
         placementId={placementId}
         attempts={data.attempts}

@@ -13,6 +13,8 @@ export const ROUTES = [
   { name: "regrade-requests", path: "/placements/:placementId/regrade-requests" },
   { name: "grading-overview", path: "/placements/:placementId/grading" },
   { name: "question-grading", path: "/placements/:placementId/grading/:questionId" },
+  { name: "placement-statistics", path: "/placements/:placementId/statistics" },
+  { name: "placement-survey", path: "/placements/:placementId/survey" },
 ] as const;
 
 export type RouteName = (typeof ROUTES)[number]["name"] | "not-found";
@@ -65,6 +67,13 @@ export const quizPath = (placementId: string) => `/quiz/${encodeURIComponent(pla
 /** The grading overview of a placement (apps/web/src/grading/overview/). */
 export const gradingOverviewPath = (placementId: string) => `/placements/${encodeURIComponent(placementId)}/grading`;
 
+/** A placement's statistics, for staff (apps/web/src/analytics/), with a view's query (analytics/statistics-view.ts). */
+export const statisticsPath = (placementId: string, query = "") =>
+  `/placements/${encodeURIComponent(placementId)}/statistics${query ? `?${query.replace(/^\?/, "")}` : ""}`;
+
 /** Students' regrade requests of a placement, for staff (apps/web/src/grading/requests/). */
 export const regradeRequestsPath = (placementId: string) =>
   `/placements/${encodeURIComponent(placementId)}/regrade-requests`;
+
+/** A placement's survey, where a student answers it (apps/web/src/survey/). */
+export const surveyPath = (placementId: string) => `/placements/${encodeURIComponent(placementId)}/survey`;

@@ -7,6 +7,7 @@ import { useCallback, useMemo, useState } from "react";
 import { useRemote } from "../../lib/poll/use-remote.ts";
 import { fetchSessionInfo } from "../../quiz/api/quiz-api.ts";
 import { Link } from "../../router/router.tsx";
+import { statisticsPath } from "../../router/routes.ts";
 import { DeliveriesPanel } from "../deliveries/DeliveriesPanel.tsx";
 import { CELL_ORDER, CELL_WORDS } from "./cell-words.ts";
 import { exportUrl, fetchGradingOverview, type NamesChoice } from "./overview-api.ts";
@@ -61,7 +62,8 @@ export default function GradingOverviewPage({ placementId }: { placementId: stri
       <p className="vv-admin__lead">
         {o.placement.quizTitle}: {o.questions.length} questions, {o.placement.maxScore} points.{" "}
         <Link href={`/placements/${enc(placementId)}/settings`}>Quiz settings</Link> ·{" "}
-        <Link href={`/placements/${enc(placementId)}/regrade-requests`}>Regrade requests</Link>
+        <Link href={`/placements/${enc(placementId)}/regrade-requests`}>Regrade requests</Link> ·{" "}
+        <Link href={statisticsPath(placementId)}>Statistics</Link>
       </p>
       <p>
         Each row is the student&apos;s <strong>latest submitted attempt</strong> (its number is in the row); students on
