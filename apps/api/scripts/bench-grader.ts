@@ -18,7 +18,7 @@ import { loadConfig } from "../src/config.ts";
 import { createGradingRenderer } from "../src/grading/render-pool-renderer.ts";
 import { parseQuizYaml } from "../src/quiz/load-yaml.ts";
 import { startChildServer } from "../src/testing/child-server.ts";
-import { breakCriterion, perturbations, randomAnswer, seeded } from "../src/testing/submissions.ts";
+import { breakCriterion, perturbations, randomAnswer, seeded } from "../src/grading/synthetic-answers.ts";
 
 const STUDENTS = Number(process.env["BENCH_STUDENTS"] ?? 200);
 const PEER_ANSWERS = Number(process.env["BENCH_PEER_ANSWERS"] ?? 280);

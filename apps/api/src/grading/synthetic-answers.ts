@@ -1,7 +1,8 @@
-// Synthetic answers to parameter tasks, for the rubric validity suite (grading/validity.int.test.ts) and the
-// grader benchmark: the reference with one criterion broken, with the small slips of a careful student, and random
-// settings of the task's enabled controls. Every answer changes only what the task lets a student change, except
-// where a breaker must reach a criterion no enabled control affects (say so in its name).
+// Synthetic answers to parameter tasks, for the rubric validity suite (grading/validity.int.test.ts), the grader
+// benchmark and the demo class (analytics/demo-class-plan.ts): the reference with one criterion broken, with the
+// small slips of a careful student, and random settings of the task's enabled controls. Every answer changes only
+// what the task lets a student change, except where a breaker must reach a criterion no enabled control affects (say
+// so in its name).
 import {
   mulberry32,
   RenderParamsSchema,
@@ -16,8 +17,8 @@ import {
   normalizeQuat,
   quatFromAxisAngle,
 } from "@volumevisual/renderer/core";
-import { ciede2000, hexToLab } from "../grading/ciede2000.ts";
-import { parameterValue } from "../grading/criteria.ts";
+import { ciede2000, hexToLab } from "./ciede2000.ts";
+import { parameterValue } from "./criteria.ts";
 
 export interface Submission {
   name: string;

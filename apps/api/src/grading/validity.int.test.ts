@@ -1,5 +1,5 @@
 // The rubric validity suite: proof that the shipped quiz's seven parameter-task rubrics order answers the way a
-// fair human grader would. Each task's synthetic answers (testing/submissions.ts) are graded by the real grader
+// fair human grader would. Each task's synthetic answers (synthetic-answers.ts) are graded by the real grader
 // (headless Chromium, the default render size), and:
 //   - the reference earns at least 90% of the automatic points;
 //   - each criterion broken alone loses (at least three quarters of) its points and the others keep 80% of theirs;
@@ -15,7 +15,7 @@ import type { ParameterTask } from "@volumevisual/quiz-schema";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { loadConfig } from "../config.ts";
 import { parseQuizYaml } from "../quiz/load-yaml.ts";
-import { breakCriterion, perturbations, randomAnswer, seeded, type Submission } from "../testing/submissions.ts";
+import { breakCriterion, perturbations, randomAnswer, seeded, type Submission } from "./synthetic-answers.ts";
 import { ReferenceCache, gradeAnswer, type GradedAnswer } from "./grade-answer.ts";
 import { createGradingRenderer, type PoolRenderer } from "./render-pool-renderer.ts";
 
