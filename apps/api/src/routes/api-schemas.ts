@@ -13,6 +13,8 @@ import {
   GradingStatusSchema,
   PlacementListSchema,
   PlacementSchema,
+  PlacementStatisticsSchema,
+  PlacementSurveySchema,
   QuestionScoreSchema,
   QuizSchema,
   RegradeListSchema,
@@ -25,6 +27,8 @@ import {
   SessionInfoSchema,
   StaffAttemptListSchema,
   StaffAttemptViewSchema,
+  SurveyCatalogueSchema,
+  SurveyViewSchema,
 } from "@volumevisual/quiz-schema";
 import { z } from "zod";
 import { named } from "../http/openapi.ts";
@@ -42,6 +46,9 @@ export const QuizListSchema = z.object({
     }),
   ),
 });
+
+/** GET /api/placements/{id}/survey/settings: the attached survey, or null when the placement has none. */
+export const AttachedSurveySchema = PlacementSurveySchema.nullable();
 
 export const OpenApiDocumentSchema = z.record(z.string(), z.unknown());
 
@@ -74,5 +81,10 @@ const names: [z.ZodType, string][] = [
   [DatasetStatsSchema, "DatasetStats"],
   [DatasetSimilaritySchema, "DatasetSimilarity"],
   [RenderParamsSchema, "RenderParams"],
+  [PlacementStatisticsSchema, "PlacementStatistics"],
+  [SurveyCatalogueSchema, "SurveyCatalogue"],
+  [PlacementSurveySchema, "PlacementSurvey"],
+  [AttachedSurveySchema, "AttachedSurvey"],
+  [SurveyViewSchema, "SurveyView"],
 ];
 for (const [schema, id] of names) if (!named.has(schema)) named.add(schema, { id });

@@ -88,6 +88,15 @@ const RULES: Record<string, Rule> = {
     path: (i) => `/api/placements/${i.placementX}/accommodations/${i.studentB}`,
     expect: [401, 403, 403, 403, 204, 403, 404],
   },
+  "get /placements/:placementId/student-tags": {
+    path: (i) => `/api/placements/${i.placementX}/student-tags`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "put /placements/:placementId/student-tags/:userId": {
+    path: (i) => `/api/placements/${i.placementX}/student-tags/${i.studentB}`,
+    body: { tags: ["repeating"] },
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
   "get /placements/:placementId/attempts": {
     path: (i) => `/api/placements/${i.placementX}/attempts`,
     expect: [401, 403, 403, 200, 200, 403, 404],
@@ -273,6 +282,10 @@ const RULES: Record<string, Rule> = {
     path: (i) => `/api/placements/${i.placementX}/exports/scores.csv`,
     expect: [401, 403, 403, 200, 200, 403, 404],
   },
+  "get /placements/:placementId/statistics": {
+    path: (i) => `/api/placements/${i.placementX}/statistics`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
   "get /placements/:placementId/exports/gradebook.csv": {
     path: (i) => `/api/placements/${i.placementX}/exports/gradebook.csv`,
     expect: [401, 403, 403, 200, 200, 403, 404],
@@ -359,6 +372,31 @@ const RULES: Record<string, Rule> = {
   "get /datasets/:id/variables/:variable/meshes/:index": {
     path: () => "/api/datasets/nucleon/variables/value/meshes/0",
     expect: [200, 200, 200, 200, 200, 200, 200],
+  },
+  "get /surveys": { path: () => "/api/surveys", expect: [401, 403, 403, 200, 200, 403, 200] },
+  // The instructor attaches the paper's survey (named, before the quiz, not required: attempts still start).
+  "put /placements/:placementId/survey/settings": {
+    path: (i) => `/api/placements/${i.placementX}/survey/settings`,
+    body: { surveyId: "volumevisual-paper", position: "before" },
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "get /placements/:placementId/survey/settings": {
+    path: (i) => `/api/placements/${i.placementX}/survey/settings`,
+    expect: [401, 403, 403, 200, 200, 403, 404],
+  },
+  "put /placements/:placementId/survey/response": {
+    path: (i) => `/api/placements/${i.placementX}/survey/response`,
+    body: { answers: { s1: 4 } },
+    expect: [401, 200, 200, 403, 403, 404, 403],
+  },
+  "get /placements/:placementId/survey": {
+    path: (i) => `/api/placements/${i.placementX}/survey`,
+    expect: [401, 200, 200, 200, 200, 404, 404],
+  },
+  // A and B responded (above), so removing it needs the confirmation.
+  "delete /placements/:placementId/survey/settings": {
+    path: (i) => `/api/placements/${i.placementX}/survey/settings?confirm=1`,
+    expect: [401, 403, 403, 403, 204, 403, 404],
   },
   // Last: it ends the caller's session.
   "delete /session": { path: () => "/api/session", expect: [401, 204, 204, 204, 204, 204, 204] },

@@ -16,6 +16,9 @@ import { quizImageRoutes } from "./quiz-images.ts";
 import { quizRoutes } from "./quizzes.ts";
 import { renderRoutes } from "./render.ts";
 import { sessionRoutes } from "./session.ts";
+import { statisticsRoutes } from "./statistics.ts";
+import { surveyRoutes } from "./survey.ts";
+import { studentTagRoutes } from "./student-tags.ts";
 
 export function apiRoutes(ctx: AppContext): Router {
   const router = Router();
@@ -34,5 +37,8 @@ export function apiRoutes(ctx: AppContext): Router {
   router.use(dashboardQuestionRoutes(ctx));
   router.use(dashboardRequestRoutes(ctx));
   router.use(dashboardRubricRoutes(ctx));
+  router.use(statisticsRoutes(ctx));
+  router.use(surveyRoutes(ctx));
+  router.use(studentTagRoutes(ctx));
   return router;
 }
