@@ -3,12 +3,11 @@
 // with its own headless Chromium). Works on DATABASE_URL, or on the embedded database in DATA_DIR when the server is
 // not running (the two cannot share it), as `npm run lti` does.
 import { randomBytes } from "node:crypto";
-import { isAbsolute, resolve } from "node:path";
+import { resolve } from "node:path";
 import { parseArgs } from "node:util";
 import { ConfigError, loadConfig, type Config } from "../config.ts";
-import { closeDb, createDb, type Db } from "../db/client.ts";
-import { startEmbeddedPostgres, type EmbeddedDatabase } from "../db/embedded.ts";
-import { applyMigrations, pendingMigrationsAt, repoRoot } from "../db/migrations.ts";
+import type { Db } from "../db/client.ts";
+import { withCommandDatabase } from "../db/command-database.ts";
 import { createGradingRenderer } from "../grading/render-pool-renderer.ts";
 import { startGradingWorker } from "../grading/worker.ts";
 import { createLogger } from "../logger.ts";
@@ -100,7 +99,6 @@ async function run(db: Db, config: Config, values: { reset?: boolean; "no-grade"
 }
 
 async function main(): Promise<number> {
-  process.umask(0o077);
   let values: { reset?: boolean; "no-grade"?: boolean; help?: boolean };
   let config: Config;
   try {
@@ -118,25 +116,11 @@ async function main(): Promise<number> {
     log(USAGE);
     return 0;
   }
-  let embedded: EmbeddedDatabase | null = null;
-  let db: Db | null = null;
   try {
-    let url = config.DATABASE_URL;
-    if (!url) {
-      embedded = await startEmbeddedPostgres(
-        isAbsolute(config.DATA_DIR) ? config.DATA_DIR : resolve(repoRoot, config.DATA_DIR),
-      );
-      url = embedded.url;
-    }
-    if ((await pendingMigrationsAt(url)).length > 0) await applyMigrations(url);
-    db = createDb(url, { poolSize: 4 });
-    return await run(db, config, values);
+    return await withCommandDatabase(config, 4, (db) => run(db, config, values));
   } catch (err) {
     console.error(`The demo class could not be made: ${err instanceof Error ? err.message : String(err)}`);
     return 1;
-  } finally {
-    if (db) await closeDb(db);
-    await embedded?.stop();
   }
 }
 

@@ -1,6 +1,7 @@
 // Expected values were computed independently with NumPy (np.std with ddof 0 and 1, np.cov, np.corrcoef, and
 // Moodle's sorted pairing for the largest covariance), not with this module.
 import { describe, expect, it } from "vitest";
+import { SIX_ATTEMPT_ITEMS, SIX_ATTEMPT_MARKS } from "./fixtures/six-attempts.ts";
 import { pointBiserial, summary, testStatistics } from "./item-statistics.ts";
 
 describe("the paper's Table 3, Q2 for the VolVis-familiar group", () => {
@@ -15,19 +16,8 @@ describe("the paper's Table 3, Q2 for the VolVis-familiar group", () => {
 });
 
 describe("a six-attempt, three-item fixture", () => {
-  const items = [
-    { id: "a", maxMark: 1 },
-    { id: "b", maxMark: 1 },
-    { id: "c", maxMark: 2 },
-  ];
-  const marks = [
-    [1, 1, 2],
-    [1, 0, 1],
-    [0, 1, 1],
-    [0, 0, 0],
-    [1, 0, 2],
-    [1, 1, 1],
-  ];
+  const items = [...SIX_ATTEMPT_ITEMS];
+  const marks = SIX_ATTEMPT_MARKS;
   const t = testStatistics(items, marks);
   const six = (x: number | null) => (x === null ? null : Number(x.toFixed(6)));
 

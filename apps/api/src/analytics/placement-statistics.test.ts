@@ -1,34 +1,15 @@
 // The figures of one group from hand-made rows. Expected values were computed independently with NumPy (np.std
-// with ddof 0 and 1, np.corrcoef) or by hand, not with this module; the six-row fixture is item-statistics.test.ts's.
+// with ddof 0 and 1, np.corrcoef) or by hand, not with this module; the six-row fixture is fixtures/six-attempts.ts.
 import { readFileSync } from "node:fs";
-import { QuizSchema, type CriterionResult, type ParameterTask, type Question } from "@volumevisual/quiz-schema";
+import { type CriterionResult, type ParameterTask, type Question } from "@volumevisual/quiz-schema";
 import { describe, expect, it } from "vitest";
 import { parseQuizYaml } from "../quiz/load-yaml.ts";
+import { sixAttemptQuiz, SIX_ATTEMPT_MARKS } from "./fixtures/six-attempts.ts";
 import { groupStatistics, type StatisticsCell, type StatisticsRow } from "./placement-statistics.ts";
 
 const six = (x: number | null | undefined) => (x === null || x === undefined ? null : Number(x.toFixed(6)));
 
-const quiz = QuizSchema.parse({
-  schemaVersion: 1,
-  id: "fixture",
-  title: "Fixture",
-  questions: [
-    {
-      id: "a",
-      kind: "single-choice",
-      prompt: "A?",
-      points: 1,
-      options: [
-        { id: "x", text: "X" },
-        { id: "y", text: "Y" },
-        { id: "z", text: "Z" },
-      ],
-      correct: "x",
-    },
-    { id: "b", kind: "text", prompt: "B?", points: 1 },
-    { id: "c", kind: "text", prompt: "C?", points: 2 },
-  ],
-});
+const quiz = sixAttemptQuiz("fixture", "Fixture");
 const questions = quiz.questions;
 
 const cell = (points: number | null, extra: Partial<StatisticsCell> = {}): StatisticsCell => ({
@@ -46,15 +27,8 @@ function row(id: string, cells: Record<string, StatisticsCell>, userId = `u-${id
   return { attemptId: id, userId, cells: new Map(Object.entries(cells)) };
 }
 
-// item-statistics.test.ts's six attempts: a (1 point, the choice x is correct), b (1 point), c (2 points).
-const MARKS = [
-  [1, 1, 2],
-  [1, 0, 1],
-  [0, 1, 1],
-  [0, 0, 0],
-  [1, 0, 2],
-  [1, 1, 1],
-];
+// The six attempts of fixtures/six-attempts.ts: a (1 point, the choice x is correct), b (1 point), c (2 points).
+const MARKS = SIX_ATTEMPT_MARKS;
 const CHOICES = ["x", "x", "y", "z", "x", "x"];
 const fixtureRows = MARKS.map((m, i) =>
   row(`r${i}`, {

@@ -1,12 +1,11 @@
 // `npm run lti -- <command>`: platforms and deployments, the tool's keys, and one-time links for the admin page
 // and for dynamic registration. Works on DATABASE_URL, or on the embedded database in DATA_DIR when the server is
 // not running (the two cannot share it).
-import { isAbsolute, resolve } from "node:path";
+import { resolve } from "node:path";
 import { parseArgs } from "node:util";
 import { ConfigError, keyBytes, loadConfig, type Config } from "../config.ts";
-import { closeDb, createDb, type Db } from "../db/client.ts";
-import { startEmbeddedPostgres, type EmbeddedDatabase } from "../db/embedded.ts";
-import { applyMigrations, pendingMigrationsAt, repoRoot } from "../db/migrations.ts";
+import type { Db } from "../db/client.ts";
+import { withCommandDatabase } from "../db/command-database.ts";
 import { createAdminToken } from "./admin-auth.ts";
 import { ensureToolKey, listToolKeys, rotateToolKey, useKeyEncryption } from "./keys.ts";
 import {
@@ -149,8 +148,6 @@ export async function runCli(argv: string[], db: Db, config: Config): Promise<nu
 }
 
 async function main(): Promise<number> {
-  // What it writes into DATA_DIR (the embedded database) is this user's alone, as for the server (main.ts).
-  process.umask(0o077);
   let config: Config;
   try {
     config = loadConfig();
@@ -158,21 +155,12 @@ async function main(): Promise<number> {
     console.error(err instanceof ConfigError ? err.message : String(err));
     return 1;
   }
-  let embedded: EmbeddedDatabase | null = null;
-  let db: Db | null = null;
   try {
-    let url = config.DATABASE_URL;
-    if (!url) {
-      embedded = await startEmbeddedPostgres(
-        isAbsolute(config.DATA_DIR) ? config.DATA_DIR : resolve(repoRoot, config.DATA_DIR),
-      );
-      url = embedded.url;
-    }
-    if ((await pendingMigrationsAt(url)).length > 0) await applyMigrations(url);
-    db = createDb(url, { poolSize: 2 });
-    // Keys this command writes (`keys rotate`) are sealed as the server seals them (lti/key-encryption.ts).
-    useKeyEncryption(db, config.LTI_KEY_ENCRYPTION_KEY ? keyBytes(config.LTI_KEY_ENCRYPTION_KEY) : null);
-    return await runCli(process.argv.slice(2), db, config);
+    return await withCommandDatabase(config, 2, (db) => {
+      // Keys this command writes (`keys rotate`) are sealed as the server seals them (lti/key-encryption.ts).
+      useKeyEncryption(db, config.LTI_KEY_ENCRYPTION_KEY ? keyBytes(config.LTI_KEY_ENCRYPTION_KEY) : null);
+      return runCli(process.argv.slice(2), db, config);
+    });
   } catch (err) {
     if (err instanceof UsageError || err instanceof PlatformError || err instanceof ConfigError) {
       console.error(`${err.message}\n\n${USAGE}`);
@@ -184,9 +172,6 @@ async function main(): Promise<number> {
     }
     console.error(err instanceof Error ? err.message : String(err));
     return 1;
-  } finally {
-    if (db) await closeDb(db);
-    await embedded?.stop();
   }
 }
 

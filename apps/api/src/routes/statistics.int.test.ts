@@ -16,6 +16,7 @@ import { lockAttempt, refreshTotal, writeScore } from "../quiz/grading.ts";
 import type { Client } from "../testing/clients.ts";
 import { testCourse, type TestCourse } from "../testing/course.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
+import { sixAttemptQuiz, SIX_ATTEMPT_MARKS } from "../analytics/fixtures/six-attempts.ts";
 
 let server: TestServer;
 let paper: TestCourse;
@@ -61,28 +62,7 @@ const stats = (who: Client, placementId: string, query = "") =>
   who.call<PlacementStatistics>("GET", `/api/placements/${placementId}/statistics${query}`);
 
 // The three-question quiz: a is a choice (1 point, x correct), b and c are text (1 and 2 points).
-const FIXTURE_QUIZ = QuizSchema.parse({
-  schemaVersion: 1,
-  id: `stats-fixture-${randomUUID().slice(0, 8)}`,
-  title: "Statistics fixture",
-  settings: { attemptsAllowed: 5 },
-  questions: [
-    {
-      id: "a",
-      kind: "single-choice",
-      prompt: "A?",
-      points: 1,
-      options: [
-        { id: "x", text: "X" },
-        { id: "y", text: "Y" },
-        { id: "z", text: "=Z" },
-      ],
-      correct: "x",
-    },
-    { id: "b", kind: "text", prompt: "B?", points: 1 },
-    { id: "c", kind: "text", prompt: "C?", points: 2 },
-  ],
-});
+const FIXTURE_QUIZ = sixAttemptQuiz(`stats-fixture-${randomUUID().slice(0, 8)}`, "Statistics fixture", "=Z");
 
 /** One attempt with these marks: a by the choice at submit, b by the TA, c by the grader. */
 async function fixtureAttempt(student: Client, [a, b, c]: number[], wrong = "y"): Promise<string> {
@@ -131,14 +111,7 @@ beforeAll(async () => {
       },
     })
   ).id;
-  const MARKS = [
-    [1, 1, 2],
-    [1, 0, 1],
-    [0, 1, 1],
-    [0, 0, 0],
-    [1, 0, 2],
-    [1, 1, 1],
-  ];
+  const MARKS = SIX_ATTEMPT_MARKS;
   for (const [i, marks] of MARKS.entries()) {
     const student = await fixture.member(`Fixture student ${i + 1}`, "student");
     users.push(student.userId);
