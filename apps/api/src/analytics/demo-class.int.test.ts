@@ -96,6 +96,8 @@ describe("the demo class", () => {
              count(*)::int AS n
       FROM "QuestionScore" s JOIN "Attempt" a ON a.id = s."attemptId" JOIN "User" u ON u.id = a."userId"
       WHERE a."resourceLinkId" = ${first.placementId}::uuid AND s."questionId" IN ('q2', 'q7', 'q13', 'q4')
+        -- Other test files sign people in to the same demo course and may take the same quiz meanwhile.
+        AND u.issuer = ${DEV_REGISTRATION.issuer} AND u."displayName" LIKE 'Sample student %'
       GROUP BY 1, 2 ORDER BY 2, 1 DESC`;
     expect(rows.map((r) => [r.q, r.familiar, r.n, Number(r.mean.toFixed(2))])).toEqual([
       ["q13", true, 11, 100],
@@ -107,8 +109,12 @@ describe("the demo class", () => {
       ["q7", true, 11, 100],
       ["q7", false, 8, 75],
     ]);
+    const synthetic = await db.user.findMany({
+      where: { issuer: DEV_REGISTRATION.issuer, displayName: { startsWith: "Sample student " } },
+      select: { id: true },
+    });
     const background = await db.surveyResponse.findMany({
-      where: { resourceLinkId: first.placementId, userId: { not: null } },
+      where: { resourceLinkId: first.placementId, userId: { in: synthetic.map((u) => u.id) } },
       select: { answers: true },
     });
     const said = background.map((r) => (r.answers as Record<string, unknown>)["visualization-course"]);
