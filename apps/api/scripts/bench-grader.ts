@@ -11,13 +11,12 @@ import { readFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import type { AttemptView, ParameterTask, RenderParams } from "@volumevisual/quiz-schema";
 import pg from "pg";
-import { createThrowawayDatabase, ensureLocalPostgres } from "../../../scripts/lib/postgres.mjs";
-import { prismaEnv, repoRoot } from "../../../scripts/lib/prisma-env.mjs";
-import { capture } from "../../../scripts/lib/run.mjs";
+import { repoRoot } from "../../../scripts/lib/prisma-env.mjs";
 import { loadConfig } from "../src/config.ts";
 import { createGradingRenderer } from "../src/grading/render-pool-renderer.ts";
 import { parseQuizYaml } from "../src/quiz/load-yaml.ts";
 import { startChildServer } from "../src/testing/child-server.ts";
+import { benchDatabase } from "./bench-database.ts";
 import { breakCriterion, perturbations, randomAnswer, seeded } from "../src/grading/synthetic-answers.ts";
 
 const STUDENTS = Number(process.env["BENCH_STUDENTS"] ?? 200);
@@ -62,17 +61,8 @@ function answersOf(student: number): Map<string, RenderParams> {
 const percentile = (sorted: number[], p: number) =>
   sorted.length === 0 ? NaN : sorted[Math.min(sorted.length - 1, Math.ceil((p / 100) * sorted.length) - 1)]!;
 
-let database: { url: string; drop(): Promise<void> } | null = null;
-let url = process.env["DATABASE_URL"];
-if (!url) {
-  database = await createThrowawayDatabase(await ensureLocalPostgres(), "vv_bench_grader");
-  url = database.url;
-}
-const migrated = await capture(process.execPath, ["scripts/prisma.mjs", "migrate", "deploy"], {
-  cwd: repoRoot,
-  env: prismaEnv({ DATABASE_URL: url }),
-});
-if (migrated.code !== 0) throw new Error(`migrate deploy failed:\n${migrated.stdout}${migrated.stderr}`);
+const database = await benchDatabase("vv_bench_grader");
+const url = database.url;
 const server = await startChildServer({ DATABASE_URL: url, GRADER_WORKERS: "0" });
 const client = new pg.Client({ connectionString: url });
 await client.connect();
@@ -223,5 +213,5 @@ try {
   await client.end();
   server.process.kill("SIGTERM");
   await server.exited;
-  await database?.drop();
+  await database.drop();
 }

@@ -8,9 +8,6 @@
 // Knobs: BENCH_STUDENTS (500), BENCH_RUNS (7). Run it alone: `flock /tmp/vv-heavy.lock npm run bench -- statistics`.
 import { randomBytes } from "node:crypto";
 import { mulberry32, type Question } from "@volumevisual/quiz-schema";
-import { createThrowawayDatabase, ensureLocalPostgres } from "../../../scripts/lib/postgres.mjs";
-import { prismaEnv, repoRoot } from "../../../scripts/lib/prisma-env.mjs";
-import { capture } from "../../../scripts/lib/run.mjs";
 import { loadStatisticsRows } from "../src/analytics/load-statistics-rows.ts";
 import { groupStatistics } from "../src/analytics/placement-statistics.ts";
 import { createSession } from "../src/auth/session.ts";
@@ -19,6 +16,7 @@ import { lockAttempt, refreshTotal, writeScore } from "../src/quiz/grading.ts";
 import { currentQuizVersionId, quizVersion } from "../src/quiz/quiz-store.ts";
 import { submitAttempt } from "../src/quiz/submit.ts";
 import { startChildServer } from "../src/testing/child-server.ts";
+import { benchDatabase } from "./bench-database.ts";
 
 const STUDENTS = Number(process.env["BENCH_STUDENTS"] ?? 500);
 const RUNS = Number(process.env["BENCH_RUNS"] ?? 7);
@@ -26,17 +24,8 @@ const BUDGET_MS = 2000;
 const QUIZ = "volumevisual-paper";
 const log = (s: string) => process.stdout.write(`[bench statistics] ${s}\n`);
 
-let database: { url: string; drop(): Promise<void> } | null = null;
-let url = process.env["DATABASE_URL"];
-if (!url) {
-  database = await createThrowawayDatabase(await ensureLocalPostgres(), "vv_bench_stats");
-  url = database.url;
-}
-const migrated = await capture(process.execPath, ["scripts/prisma.mjs", "migrate", "deploy"], {
-  cwd: repoRoot,
-  env: prismaEnv({ DATABASE_URL: url }),
-});
-if (migrated.code !== 0) throw new Error(`migrate deploy failed:\n${migrated.stdout}${migrated.stderr}`);
+const database = await benchDatabase("vv_bench_stats");
+const url = database.url;
 // The child syncs the shipped quizzes at start; no grader runs, so the scores below are the only ones.
 const server = await startChildServer({ DATABASE_URL: url, GRADER_WORKERS: "0" });
 const db = createDb(url, { poolSize: 6 });
@@ -228,5 +217,5 @@ try {
   await db.$disconnect();
   server.process.kill("SIGTERM");
   await server.exited;
-  await database?.drop();
+  await database.drop();
 }

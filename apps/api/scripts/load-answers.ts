@@ -9,10 +9,8 @@
 import autocannon, { type Result } from "autocannon";
 import { openLoop, percentile, type OpenLoopRequest, type OpenLoopResult } from "./open-loop.ts";
 import type { AttemptView, StudentParameterTask } from "@volumevisual/quiz-schema";
-import { createThrowawayDatabase, ensureLocalPostgres } from "../../../scripts/lib/postgres.mjs";
-import { prismaEnv, repoRoot } from "../../../scripts/lib/prisma-env.mjs";
-import { capture } from "../../../scripts/lib/run.mjs";
 import { startChildServer } from "../src/testing/child-server.ts";
+import { benchDatabase } from "./bench-database.ts";
 
 const STUDENTS = Number(process.env["LOAD_STUDENTS"] ?? 500);
 const RATE = Number(process.env["LOAD_RATE"] ?? 300);
@@ -29,18 +27,9 @@ interface Student {
 
 const log = (s: string) => process.stdout.write(`[load] ${s}\n`);
 
-let database: { url: string; drop(): Promise<void> } | null = null;
-let url = process.env["DATABASE_URL"];
-if (!url) {
-  database = await createThrowawayDatabase(await ensureLocalPostgres(), "vv_load");
-  url = database.url;
-  log(`throwaway database on the machine's Postgres`);
-}
-const migrated = await capture(process.execPath, ["scripts/prisma.mjs", "migrate", "deploy"], {
-  cwd: repoRoot,
-  env: prismaEnv({ DATABASE_URL: url }),
-});
-if (migrated.code !== 0) throw new Error(`migrate deploy failed:\n${migrated.stdout}${migrated.stderr}`);
+const database = await benchDatabase("vv_load");
+const url = database.url;
+if (database.throwaway) log(`throwaway database on the machine's Postgres`);
 const server = await startChildServer({ DATABASE_URL: url, DB_POOL_SIZE: POOL });
 log(`API at ${server.url} (its own process, pool ${POOL})`);
 
@@ -211,5 +200,5 @@ try {
 } finally {
   server.process.kill("SIGTERM");
   await server.exited;
-  await database?.drop();
+  await database.drop();
 }
