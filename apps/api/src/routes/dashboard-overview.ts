@@ -10,7 +10,7 @@ import {
   ReleaseReplySchema,
   TaReleaseSettingSchema,
 } from "@volumevisual/quiz-schema";
-import { Router, type Response } from "express";
+import { Router } from "express";
 import { z } from "zod";
 import type { Auth } from "../auth/session.ts";
 import type { AppContext } from "../context.ts";
@@ -18,6 +18,7 @@ import { gradebookCsv, scoresCsv } from "../dashboard/exports.ts";
 import { gradingOverview } from "../dashboard/overview.ts";
 import { assertMayRelease, releaseAudit, releaseQuestion, setTaCanRelease } from "../dashboard/release.ts";
 import { defineRoute } from "../http/api-route.ts";
+import { placementFileStem, sendCsv } from "../http/csv-download.ts";
 import { HttpError, notFound } from "../http/errors.ts";
 import { named } from "../http/openapi.ts";
 import { placementFor, type PlacementRow } from "../quiz/access.ts";
@@ -40,23 +41,6 @@ for (const [schema, id] of [
 /** Names are hidden from this caller: TAs under anonymous grading (instructors see names, and may ask otherwise). */
 const namesHidden = (auth: Auth, p: PlacementRow, ask?: "show" | "hide") =>
   parseOverrides(p.settings).anonymousGrading === true && (auth.role !== "instructor" || ask === "hide");
-
-function sendCsv(res: Response, fileName: string, text: string) {
-  res.status(200);
-  res.setHeader("Content-Type", "text/csv; charset=utf-8");
-  res.setHeader("Content-Disposition", `attachment; filename="${fileName}"`);
-  // Students' scores: kept by no cache on the way.
-  res.setHeader("Cache-Control", "private, no-store");
-  res.send(text);
-}
-
-/** A file name from the placement's title: letters, digits and dashes only. */
-const fileStem = (p: PlacementRow) =>
-  (p.title || "quiz")
-    .normalize("NFKD")
-    .replace(/[^A-Za-z0-9]+/g, "-")
-    .replace(/^-+|-+$/g, "")
-    .slice(0, 60) || "quiz";
 
 export function dashboardOverviewRoutes(ctx: AppContext): Router {
   const router = Router();
@@ -155,7 +139,7 @@ export function dashboardOverviewRoutes(ctx: AppContext): Router {
     handler: async ({ auth, params, query, res }) => {
       const p = await placementFor(db(), auth, params.placementId);
       const text = await scoresCsv(db(), p, { hideNames: namesHidden(auth, p, query.names) });
-      sendCsv(res, `${fileStem(p)}-scores.csv`, text);
+      sendCsv(res, `${placementFileStem(p)}-scores.csv`, text);
       return { status: 200 as const, body: undefined };
     },
   });
@@ -175,7 +159,7 @@ export function dashboardOverviewRoutes(ctx: AppContext): Router {
       const p = await placementFor(db(), auth, params.placementId);
       if (namesHidden(auth, p))
         throw new HttpError(403, "anonymous_grading", "Grading is anonymous here: the gradebook is for instructors.");
-      sendCsv(res, `${fileStem(p)}-gradebook.csv`, await gradebookCsv(db(), p));
+      sendCsv(res, `${placementFileStem(p)}-gradebook.csv`, await gradebookCsv(db(), p));
       return { status: 200 as const, body: undefined };
     },
   });

@@ -8,25 +8,11 @@ import type { AppContext } from "../context.ts";
 import { statisticsCsv } from "../analytics/statistics-csv.ts";
 import { placementStatistics } from "../analytics/statistics-report.ts";
 import { defineRoute } from "../http/api-route.ts";
-import { placementFor, type PlacementRow } from "../quiz/access.ts";
+import { fileNamePart, placementFileStem, sendCsv } from "../http/csv-download.ts";
+import { placementFor } from "../quiz/access.ts";
 
 const STAFF = ["ta", "instructor"] as const;
 const Placement = z.object({ placementId: z.uuid() });
-
-/** A file name from the placement's title: letters, digits and dashes only. */
-const fileStem = (p: PlacementRow) =>
-  (p.title || "quiz")
-    .normalize("NFKD")
-    .replace(/[^A-Za-z0-9]+/g, "-")
-    .replace(/^-+|-+$/g, "")
-    .slice(0, 60) || "quiz";
-
-/** The grouping's id as it may stand in a file name. */
-const groupStem = (id: string) =>
-  id
-    .replace(/[^A-Za-z0-9]+/g, "-")
-    .replace(/^-+|-+$/g, "")
-    .slice(0, 40);
 
 export function statisticsRoutes(ctx: AppContext): Router {
   const router = Router();
@@ -53,14 +39,12 @@ export function statisticsRoutes(ctx: AppContext): Router {
       // Students' scores: kept by no cache on the way.
       res.setHeader("Cache-Control", "private, no-store");
       if (query.format === "csv") {
-        const group = query.group ? `-${groupStem(query.group)}` : "";
-        res.status(200);
-        res.setHeader("Content-Type", "text/csv; charset=utf-8");
-        res.setHeader(
-          "Content-Disposition",
-          `attachment; filename="${fileStem(p)}-statistics-${query.table}${group}.csv"`,
+        const group = query.group ? `-${fileNamePart(query.group, 40)}` : "";
+        sendCsv(
+          res,
+          `${placementFileStem(p)}-statistics-${query.table}${group}.csv`,
+          statisticsCsv(stats, query.table),
         );
-        res.send(statisticsCsv(stats, query.table));
       } else res.status(200).json(PlacementStatisticsSchema.parse(stats));
       return { status: 200 as const, body: undefined };
     },
