@@ -1,7 +1,7 @@
 // Per-question means with ± one population SD by group (means-layout.ts); each group its color and shape, bars cut
 // at 0 or 100 end in an arrowhead-free open cap and are said so in the table.
 import type { GroupStatistics } from "@volumevisual/quiz-schema";
-import { fixed2 } from "../format.ts";
+import { fixed2, toPercent } from "../format.ts";
 import { PlotFigure } from "../PlotFigure.tsx";
 import { groupMark, markPath } from "./group-marks.ts";
 import { meansLayout } from "./means-layout.ts";
@@ -55,10 +55,7 @@ export function MeansPlot({ groups }: { groups: readonly GroupStatistics[] }) {
                   const q = g.questions[qi];
                   return (
                     <td key={g.key} className="vv-stats__num">
-                      {fixed2(q?.meanPercent ?? null)} ±{" "}
-                      {fixed2(
-                        q && q.maxPoints > 0 && q.sdPopulation !== null ? (q.sdPopulation / q.maxPoints) * 100 : null,
-                      )}
+                      {fixed2(q?.meanPercent ?? null)} ± {fixed2(q ? toPercent(q.sdPopulation, q.maxPoints) : null)}
                     </td>
                   );
                 })}
