@@ -4,7 +4,7 @@
 // answered right, 0.00 for the two untagged who did not).
 import type { Locator, Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";
-import { type Classroom, classroom, pageApi, quizLink, ROLE } from "../lti/lms.ts";
+import { type Classroom, classroom, launchLink, pageApi, quizLink, ROLE } from "../lti/lms.ts";
 
 let c: Classroom;
 test.afterEach(async () => {
@@ -19,8 +19,7 @@ test("an instructor tags a student on the statistics page and splits the statist
   test.setTimeout(180_000);
   c = await classroom(baseURL!);
   const link = quizLink(c, baseURL!);
-  const launch = (p: Page, userId: string) =>
-    p.goto(c.lms.launchUrl({ userId, courseId: c.course.id, linkId: link.id, mode: "window" }));
+  const launch = (p: Page, userId: string) => launchLink(p, c, link, userId);
   await launch(page, c.teacher.id);
   await expect(page).toHaveURL(/\/placements\/[0-9a-f-]{36}\/settings$/);
   const placementId = new URL(page.url()).pathname.split("/")[2]!;

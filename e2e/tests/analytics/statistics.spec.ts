@@ -8,7 +8,7 @@
 // gets 403 from the statistics route.
 import type { Browser, Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";
-import { type Classroom, classroom, pageApi, quizLink, ROLE } from "../lti/lms.ts";
+import { type Classroom, classroom, launchLink, pageApi, quizLink, ROLE } from "../lti/lms.ts";
 
 let c: Classroom;
 test.afterEach(async () => {
@@ -34,8 +34,7 @@ test("students answer the survey and take the quiz; the instructor sees Tables 2
   test.setTimeout(300_000);
   c = await classroom(baseURL!);
   const link = quizLink(c, baseURL!);
-  const launch = (p: Page, userId: string) =>
-    p.goto(c.lms.launchUrl({ userId, courseId: c.course.id, linkId: link.id, mode: "window" }));
+  const launch = (p: Page, userId: string) => launchLink(p, c, link, userId);
 
   // The instructor's launch makes the placement; they attach the paper's survey after the quiz, with names.
   await launch(page, c.teacher.id);

@@ -10,7 +10,7 @@
 // here too.
 import type { Page } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";
-import { type Classroom, classroom, pageApi, quizLink, ROLE, until } from "../lti/lms.ts";
+import { type Classroom, classroom, launchLink, pageApi, quizLink, ROLE, until } from "../lti/lms.ts";
 
 let c: Classroom;
 test.afterEach(async () => {
@@ -30,8 +30,7 @@ test("release one question, then the placement: the LMS gets exactly the release
   c.lms.model.enroll(c.course, sue, [ROLE.learner]);
   c.lms.model.enroll(c.course, una, [ROLE.learner]);
   c.lms.model.enroll(c.course, tom, [ROLE.ta]);
-  const launch = (p: Page, userId: string) =>
-    p.goto(c.lms.launchUrl({ userId, courseId: c.course.id, linkId: link.id, mode: "window" }));
+  const launch = (p: Page, userId: string) => launchLink(p, c, link, userId);
 
   // Each student: q2 (single choice, 100 points) right or wrong, q1 a text answer for a person; the other 19
   // questions unanswered (0 points each, scored at submit).

@@ -64,6 +64,11 @@ export function quizLink(c: Classroom, toolBase: string, title = "Volume renderi
   return link;
 }
 
+/** Opens `link` as `userId` in a window of its own, as a click on the link in the LMS course does. */
+export function launchLink(page: Page, c: Classroom, link: { id: string }, userId: string) {
+  return page.goto(c.lms.launchUrl({ userId, courseId: c.course.id, linkId: link.id, mode: "window" }));
+}
+
 export async function until<T>(what: string, fn: () => T | null | undefined | false, ms = 30_000): Promise<T> {
   const end = Date.now() + ms;
   for (;;) {
