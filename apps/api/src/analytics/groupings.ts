@@ -33,15 +33,19 @@ export const LMS_ALL = "lms:all";
 export const surveyOptionKey = (optionId: string) => `option:${encodeURIComponent(optionId)}`;
 const GROUPING_ID_MAX = 200;
 
-/** Every grouping the placement offers now, with its groups and their sizes. */
-export async function listGroupings(db: Db, placement: PlacementRef): Promise<GroupingOption[]> {
+/** Every grouping the placement offers now, each with its groups, their sizes and who is in which. */
+export async function resolveGroupings(db: Db, placement: PlacementRef): Promise<ResolvedGrouping[]> {
   const students = await studentsOf(db, placement.courseId);
-  const all = [
+  return [
     ...(await surveyGroupings(db, placement, students)),
     ...(await lmsGroupings(db, placement.courseId, students)),
     ...(await tagGroupings(db, placement.courseId, students)),
   ];
-  return all.map((g) => g.option);
+}
+
+/** Every grouping the placement offers now, with its groups and their sizes. */
+export async function listGroupings(db: Db, placement: PlacementRef): Promise<GroupingOption[]> {
+  return (await resolveGroupings(db, placement)).map((g) => g.option);
 }
 
 /** One grouping by id; null for an id the placement does not offer. */

@@ -6,7 +6,7 @@ import type { Db } from "../db/client.ts";
 import { badRequest } from "../http/errors.ts";
 import type { PlacementRow } from "../quiz/access.ts";
 import { surveyReport, type SurveySplit } from "../survey/report.ts";
-import { listGroupings, resolveGrouping } from "./groupings.ts";
+import { resolveGroupings } from "./groupings.ts";
 import { loadStatisticsRows } from "./load-statistics-rows.ts";
 import { groupStatistics } from "./placement-statistics.ts";
 
@@ -19,11 +19,13 @@ export async function placementStatistics(
   now = new Date(),
 ): Promise<PlacementStatistics> {
   const ref = { id: placement.id, courseId: placement.courseId };
-  const [grouping, groupings, { quiz, rows }] = await Promise.all([
-    query.group === undefined ? null : resolveGrouping(db, ref, query.group),
-    listGroupings(db, ref),
+  // One read of the groupings serves both the picker's list and the split asked for.
+  const [resolved, { quiz, rows }] = await Promise.all([
+    resolveGroupings(db, ref),
     loadStatisticsRows(db, placement, query.attempts),
   ]);
+  const groupings = resolved.map((g) => g.option);
+  const grouping = query.group === undefined ? null : (resolved.find((g) => g.option.id === query.group) ?? null);
   if (query.group !== undefined && grouping === null)
     throw badRequest(
       `This placement has no grouping "${query.group}"; pick one of: ${groupings.map((g) => g.id).join(", ") || "(none yet)"}.`,
