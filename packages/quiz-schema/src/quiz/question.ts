@@ -11,6 +11,10 @@ import { FigureSchema, RenderModeSchema, SceneSchema, StudentFigureSchema } from
 export const OptionSchema = z.object({ id: OptionIdSchema, text: z.string().min(1).max(2000) });
 export type Option = z.output<typeof OptionSchema>;
 
+/** An option as authors write it: with feedback shown to a student who chose it, after release (Markdown). */
+export const AuthoringOptionSchema = OptionSchema.extend({ feedback: z.string().max(2000).optional() });
+export type AuthoringOption = z.output<typeof AuthoringOptionSchema>;
+
 /**
  * How a multiple-choice answer earns points (C correct options of N, R correct and W incorrect ones chosen):
  * - `all-or-nothing`: full points only for exactly the correct set;
@@ -93,6 +97,38 @@ export const StudentQuestionSchema = z.discriminatedUnion("kind", [
   StudentParameterTaskSchema,
 ]);
 
+const authoringOptions = z.array(AuthoringOptionSchema).min(2).max(26);
+
+/**
+ * A rubric item a text question starts with in the grading dashboard: each placement of the quiz gets a copy,
+ * which its staff may then edit (apps/api/src/dashboard/rubric-items.ts).
+ */
+export const TextRubricItemSchema = z.object({
+  points: z.number().min(-1000).max(1000),
+  description: z.string().min(1).max(500),
+  graderNote: z.string().max(2000).optional(),
+});
+export type TextRubricItem = z.output<typeof TextRubricItemSchema>;
+
+/**
+ * One per-student variant of a parameter task (for example another target isovalue or color). An attempt's seed
+ * chooses it (variant.ts); its prompt, reference and rubric replace the question's where given, and the attempt is
+ * graded against them.
+ */
+export const ParameterVariantSchema = z.object({
+  id: z
+    .string()
+    .min(1)
+    .max(64)
+    .regex(/^[a-z0-9][a-z0-9_-]*$/, 'a variant id must be lowercase letters, digits, "-" or "_"'),
+  /** For staff: what distinguishes it, e.g. "isovalue 0.42". */
+  label: z.string().max(200).default(""),
+  prompt: z.string().min(1).max(10_000).optional(),
+  reference: RenderParamsSchema,
+  rubric: RubricSchema.optional(),
+});
+export type ParameterVariant = z.output<typeof ParameterVariantSchema>;
+
 const authoring = {
   figures: z.array(FigureSchema).max(8).default([]),
   /** Shown to the student with the score, after release. */
@@ -103,11 +139,13 @@ const authoring = {
 
 export const SingleChoiceQuestionSchema = StudentSingleChoiceSchema.extend({
   ...authoring,
+  options: authoringOptions,
   shuffleOptions: z.boolean().optional(),
   correct: OptionIdSchema,
 });
 export const MultipleChoiceQuestionSchema = StudentMultipleChoiceSchema.extend({
   ...authoring,
+  options: authoringOptions,
   partialCredit: PartialCreditSchema.default("right-minus-wrong"),
   shuffleOptions: z.boolean().optional(),
   correct: z.array(OptionIdSchema).min(1).max(26),
@@ -117,6 +155,8 @@ export const TextQuestionSchema = StudentTextQuestionSchema.extend({
   maxLength: z.number().int().min(1).max(20_000).default(5000),
   /** What a grader looks for; never shown to students. */
   graderNotes: z.string().max(10_000).optional(),
+  /** The grading dashboard's starting rubric items for this question. */
+  rubricItems: z.array(TextRubricItemSchema).max(30).optional(),
 });
 export const ParameterTaskSchema = StudentParameterTaskSchema.extend({
   ...authoring,
@@ -126,6 +166,8 @@ export const ParameterTaskSchema = StudentParameterTaskSchema.extend({
   /** The parameters the reference image is rendered from and the rubric compares against. */
   reference: RenderParamsSchema,
   rubric: RubricSchema,
+  /** Per-student variants; without them every student gets the question as written. */
+  variants: z.array(ParameterVariantSchema).min(2).max(20).optional(),
 });
 
 export const QuestionSchema = z.discriminatedUnion("kind", [

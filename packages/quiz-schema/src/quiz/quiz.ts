@@ -93,6 +93,20 @@ function questionIssues(q: Question): Issue[] {
           path: ["rubric", "criteria"],
           message: `criteria add up to ${total} points but the question is worth ${q.points}`,
         });
+      const variantIds = new Set<string>();
+      q.variants?.forEach((v, i) => {
+        if (variantIds.has(v.id))
+          issues.push({ path: ["variants", i, "id"], message: `duplicate variant id "${v.id}"` });
+        variantIds.add(v.id);
+        if (!sameDataset(v.reference.dataset, q.scene.dataset))
+          issues.push({ path: ["variants", i, "reference", "dataset"], message: "must be the scene's dataset" });
+        const sum = v.rubric?.criteria.reduce((n, c) => n + c.points, 0);
+        if (sum !== undefined && Math.abs(sum - q.points) > 1e-9)
+          issues.push({
+            path: ["variants", i, "rubric", "criteria"],
+            message: `criteria add up to ${sum} points but the question is worth ${q.points}`,
+          });
+      });
       // A student graded on how their image compares with a reference must be able to see that reference; and
       // students read the labels before submitting, so a label must not give away a threshold.
       q.rubric.criteria.forEach((c, i) => {
