@@ -19,6 +19,9 @@ const GradingOverviewPage = lazy(() => import("./grading/overview/GradingOvervie
 const QuestionGradingPage = lazy(() => import("./grading/question/QuestionGradingPage.tsx"));
 const StatisticsPage = lazy(() => import("./analytics/StatisticsPage.tsx"));
 const SurveyPage = lazy(() => import("./survey/SurveyPage.tsx"));
+const AuthoringListPage = lazy(() => import("./authoring/AuthoringListPage.tsx"));
+const QuizEditorPage = lazy(() => import("./authoring/QuizEditorPage.tsx"));
+const VersionsPage = lazy(() => import("./authoring/versions/VersionsPage.tsx"));
 
 interface PageDef {
   title: (route: RouteMatch) => string;
@@ -71,6 +74,16 @@ const PAGES: Record<RouteName, PageDef> = {
   "placement-survey": {
     title: () => "Survey · VolumeVisual",
     render: (r) => <SurveyPage key={r.params["placementId"]} placementId={r.params["placementId"] ?? ""} />,
+  },
+  authoring: { title: () => "Your quizzes · VolumeVisual", render: () => <AuthoringListPage /> },
+  "authoring-quiz": {
+    title: () => "Editing a quiz · VolumeVisual",
+    hints: true,
+    render: (r) => <QuizEditorPage key={r.params["quizId"]} quizId={r.params["quizId"] ?? ""} />,
+  },
+  "authoring-versions": {
+    title: () => "Quiz versions · VolumeVisual",
+    render: (r) => <VersionsPage key={r.params["quizId"]} quizId={r.params["quizId"] ?? ""} />,
   },
   "not-found": { title: () => "Not found · VolumeVisual", render: () => <NotFound /> },
 };

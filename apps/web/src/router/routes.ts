@@ -15,6 +15,9 @@ export const ROUTES = [
   { name: "question-grading", path: "/placements/:placementId/grading/:questionId" },
   { name: "placement-statistics", path: "/placements/:placementId/statistics" },
   { name: "placement-survey", path: "/placements/:placementId/survey" },
+  { name: "authoring", path: "/authoring" },
+  { name: "authoring-quiz", path: "/authoring/quizzes/:quizId" },
+  { name: "authoring-versions", path: "/authoring/quizzes/:quizId/versions" },
 ] as const;
 
 export type RouteName = (typeof ROUTES)[number]["name"] | "not-found";
@@ -77,3 +80,14 @@ export const regradeRequestsPath = (placementId: string) =>
 
 /** A placement's survey, where a student answers it (apps/web/src/survey/). */
 export const surveyPath = (placementId: string) => `/placements/${encodeURIComponent(placementId)}/survey`;
+
+/** The course's quizzes, for instructors (apps/web/src/authoring/). */
+export const authoringPath = () => "/authoring";
+
+/** The editor of one course quiz; `questionId` opens that question. */
+export const authoringQuizPath = (quizId: string, questionId?: string) =>
+  `/authoring/quizzes/${encodeURIComponent(quizId)}${questionId ? `?question=${encodeURIComponent(questionId)}` : ""}`;
+
+/** A course quiz's published versions and the difference between two (`from`, `to`: version numbers). */
+export const authoringVersionsPath = (quizId: string, from?: number, to?: number) =>
+  `/authoring/quizzes/${encodeURIComponent(quizId)}/versions${from !== undefined && to !== undefined ? `?from=${from}&to=${to}` : ""}`;

@@ -1,0 +1,4 @@
+// Placeholder until export lands.
+export function ExportMenu(_: { quizId: string }) {
+  return null;
+}

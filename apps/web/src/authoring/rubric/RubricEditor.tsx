@@ -1,0 +1,4 @@
+// Placeholder until the rubric editor lands.
+export function RubricEditor(_: unknown) {
+  return null;
+}
