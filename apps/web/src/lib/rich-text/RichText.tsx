@@ -1,8 +1,11 @@
 // Shows a rich-text source as the student sees it. The HTML comes from renderRichText alone, which sanitizes it
-// (sanitize.ts), so setting it as inner HTML is safe; nothing else is ever passed here.
+// (sanitize.ts), so setting it as inner HTML is safe; nothing else is ever passed here. Its style attributes travel
+// as data attributes and are applied through the CSSOM (inline-styles.ts), so KaTeX's layout survives the page's
+// Content-Security-Policy.
 import "katex/dist/katex.min.css";
 import "./rich-text.css";
-import { useMemo } from "react";
+import { useLayoutEffect, useMemo, useRef } from "react";
+import { applyMovedStyles, moveInlineStyles } from "./inline-styles.ts";
 import { renderRichText } from "./render.ts";
 
 export interface RichTextProps {
@@ -13,7 +16,14 @@ export interface RichTextProps {
 }
 
 export function RichText({ source, imageBase, className }: RichTextProps) {
-  const html = useMemo(() => renderRichText(source, imageBase === undefined ? {} : { imageBase }), [source, imageBase]);
+  const html = useMemo(
+    () => moveInlineStyles(renderRichText(source, imageBase === undefined ? {} : { imageBase })),
+    [source, imageBase],
+  );
   const classes = className === undefined ? "rich-text" : `rich-text ${className}`;
-  return <div className={classes} dangerouslySetInnerHTML={{ __html: html }} />;
+  const ref = useRef<HTMLDivElement>(null);
+  useLayoutEffect(() => {
+    if (ref.current) applyMovedStyles(ref.current);
+  }, [html]);
+  return <div ref={ref} className={classes} dangerouslySetInnerHTML={{ __html: html }} />;
 }

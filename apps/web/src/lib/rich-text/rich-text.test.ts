@@ -4,6 +4,7 @@ import { describe, expect, it } from "vitest";
 import { REFUSED_IMAGE_TITLE } from "./markdown.ts";
 import { renderRichText } from "./render.ts";
 import { RichText } from "./RichText.tsx";
+import { courseImageBase } from "./url-policy.ts";
 
 const imageBase = "/api/courses/42/images/";
 const render = (source: string) => renderRichText(source, { imageBase });
@@ -69,6 +70,19 @@ describe("rich text", () => {
     expect(renderRichText("![Course](/api/courses/42/images/a.png)")).toBe(`<p>${refused("Course")}</p>\n`);
   });
 
+  it("shows an uploaded course image (CourseImage.url) under courseImageBase, and not another course's", () => {
+    const course = "0b7e4c52-6f1d-4a7e-9d2b-3c1f8e5a9b10";
+    const other = "5d2a1f93-8c4e-4b6a-a0f7-1e9c3b2d4f68";
+    const file = `${"ab12".repeat(16)}.png`;
+    const at = (source: string) => renderRichText(source, { imageBase: courseImageBase(course) });
+    expect(courseImageBase(course)).toBe(`/api/course-images/${course}/`);
+    expect(at(`![Slice](/api/course-images/${course}/${file})`)).toBe(
+      `<p><img src="/api/course-images/${course}/${file}" alt="Slice" loading="lazy" referrerpolicy="no-referrer" /></p>\n`,
+    );
+    expect(at(`![Theirs](/api/course-images/${other}/${file})`)).toBe(`<p>${refused("Theirs")}</p>\n`);
+    expect(at(`![Up](/api/course-images/${course}/../${other}/${file})`)).toBe(`<p>${refused("Up")}</p>\n`);
+  });
+
   it("refuses an image base outside /api/", () => {
     expect(() => renderRichText("x", { imageBase: "https://evil.example/" })).toThrow(/image base must be a folder/);
   });
@@ -88,12 +102,8 @@ describe("RichText", () => {
     expect(renderToStaticMarkup(createElement(RichText, { source: "*hi* <script>x</script>", imageBase }))).toBe(
       '<div class="rich-text"><p><em>hi</em> &lt;script&gt;x&lt;/script&gt;</p>\n</div>',
     );
-    expect(
-      renderToStaticMarkup(
-        createElement(RichText, { source: "![a](/api/courses/42/images/a.png)", imageBase, className: "prompt" }),
-      ),
-    ).toBe(
-      '<div class="rich-text prompt"><p><img src="/api/courses/42/images/a.png" alt="a" loading="lazy" referrerpolicy="no-referrer" /></p>\n</div>',
+    expect(renderToStaticMarkup(createElement(RichText, { source: "$x$", className: "prompt" }))).toMatch(
+      /^<div class="rich-text prompt"><p><span class="katex">.* data-vv-style="height:/,
     );
   });
 });
