@@ -143,6 +143,8 @@ export {
   QuestionResultSchema,
   SubmitReasonSchema,
 } from "./quiz/attempt.ts";
+export type { FieldChange, QuestionChangeKind, QuestionDiff, QuizDiff } from "./quiz/diff.ts";
+export { diffQuizzes, shortText } from "./quiz/diff.ts";
 export type { CriterionId, FigureId, OptionId, QuestionId, QuizId } from "./quiz/ids.ts";
 export { CriterionIdSchema, FigureIdSchema, OptionIdSchema, QuestionIdSchema, QuizIdSchema } from "./quiz/ids.ts";
 export { quizJsonSchema } from "./quiz/json-schema.ts";

@@ -20,9 +20,15 @@ export function devSubject(name: string, role: CourseRole): string {
   return `${role}:${name.normalize("NFKC").trim().replace(/\s+/g, " ").toLowerCase()}`;
 }
 
-/** Places every installed quiz in the demo course (resource link id "quiz-<quiz id>"), once. */
+/**
+ * Places every shipped quiz and each of the demo course's own published ones in the demo course (resource link id
+ * "quiz-<quiz id>"), once; other courses' quizzes never.
+ */
 export async function ensureDemoPlacements(db: Db, courseId: string): Promise<void> {
-  const quizzes = await db.quiz.findMany({ where: { archivedAt: null }, select: { id: true, title: true } });
+  const quizzes = await db.quiz.findMany({
+    where: { archivedAt: null, OR: [{ courseId: null }, { courseId, currentHash: { not: "" } }] },
+    select: { id: true, title: true },
+  });
   for (const q of quizzes) {
     await retryOnUniqueViolation(() =>
       db.resourceLink.upsert({

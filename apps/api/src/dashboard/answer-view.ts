@@ -3,6 +3,8 @@
 // submitted 0.21"). Measured with the grader's own functions (grading/criteria.ts), so the value shown is the one
 // the grader scored; every rubric kind of packages/quiz-schema/src/quiz/rubric.ts is covered (answer-view.test.ts).
 import {
+  chosenVariantId,
+  questionForAttempt,
   taskMode,
   type CheckedValue,
   type GradingAnswer,
@@ -156,8 +158,10 @@ export async function gradingAnswer(
 ): Promise<GradingAnswer> {
   const a = await placementAttempt(db, placement, attemptId);
   const { questions } = await quizVersion(db, a.quizVersionId);
-  const q = questions.get(questionId);
-  if (!q) throw notFound(`This quiz has no question "${questionId}".`);
+  const asked = questions.get(questionId);
+  if (!asked) throw notFound(`This quiz has no question "${questionId}".`);
+  // Staff see the variant the student got: its prompt, reference and rubric, and which one it is.
+  const q = questionForAttempt(asked, a.seed);
   const [salt, row, scores, stored] = await Promise.all([
     gradingSalt(db, placement.id),
     db.answer.findUnique({ where: { attemptId_questionId: { attemptId, questionId } } }),
@@ -178,6 +182,7 @@ export async function gradingAnswer(
     student: gradingStudent(salt, a.userId, a.user.displayName, hidesNames(auth, placement)),
     submittedAt: a.submittedAt?.toISOString() ?? null,
     question: q,
+    variantId: chosenVariantId(asked, a.seed),
     answer: row && value ? { version: row.version, savedAt: row.savedAt.toISOString(), value } : null,
     score,
     adjustment: stored?.adjustment ?? 0,

@@ -174,6 +174,7 @@ export async function placementAttempt(db: Db, placement: PlacementRow, attemptI
       status: true,
       quizVersionId: true,
       submittedAt: true,
+      seed: true,
       user: { select: { displayName: true } },
     },
   });

@@ -165,6 +165,45 @@ async function attemptsToScore(
 }
 
 /** What the rubric panel shows for a question and some of its answers. */
+/**
+ * The first time staff open a text question's rubric in a placement, the items its author wrote (TextQuestion
+ * `rubricItems`) become the placement's items. Only then: once the question has had items (removed ones stay as
+ * rows), staff own them, and removing them all does not bring the author's back.
+ */
+export async function seedItemsFromQuiz(db: Db, placementId: string, q: Question): Promise<void> {
+  if (q.kind !== "text" || !q.rubricItems || q.rubricItems.length === 0) return;
+  const authored = q.rubricItems;
+  const where = { resourceLinkId: placementId, questionId: q.id };
+  if ((await db.rubricItem.count({ where })) > 0) return;
+  await db.$transaction(async (tx) => {
+    // The same lock createItem takes: two people opening the question at once seed it once.
+    await tx.$queryRaw`SELECT id FROM "ResourceLink" WHERE id = ${placementId}::uuid FOR NO KEY UPDATE`;
+    if ((await tx.rubricItem.count({ where })) > 0) return;
+    for (const [position, item] of authored.entries()) {
+      const row = await tx.rubricItem.create({
+        data: {
+          ...where,
+          position,
+          points: item.points,
+          description: item.description,
+          graderNote: item.graderNote ?? "",
+        },
+        select: itemColumns,
+      });
+      await tx.rubricItemVersion.create({
+        data: {
+          itemId: row.id,
+          version: 1,
+          points: row.points,
+          description: row.description,
+          graderNote: row.graderNote,
+          reason: "from the quiz",
+        },
+      });
+    }
+  });
+}
+
 export async function rubricState(
   db: Db,
   auth: Auth,
@@ -173,6 +212,7 @@ export async function rubricState(
   attemptIds: readonly string[],
 ): Promise<RubricState> {
   const q = await textQuestion(db, placement, questionId);
+  await seedItemsFromQuiz(db, placement.id, q);
   const attempts = await db.attempt.findMany({
     where: { id: { in: [...attemptIds] }, resourceLinkId: placement.id },
     select: { id: true },

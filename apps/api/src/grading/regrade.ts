@@ -7,6 +7,7 @@
 import {
   CriterionResultSchema,
   GradingFailureReasonSchema,
+  questionForAttempt,
   scoreChoice,
   type Question,
   type Regrade,
@@ -78,7 +79,7 @@ export async function createRegrade(
 
   const attempts = await db.attempt.findMany({
     where: { resourceLinkId: placement.id, status: "submitted" },
-    select: { id: true, quizVersionId: true },
+    select: { id: true, quizVersionId: true, seed: true },
   });
   return db.$transaction(async (tx) => {
     const regrade = await tx.regrade.create({
@@ -99,7 +100,8 @@ export async function createRegrade(
           throw badRequest(
             `Question ${q.id} is worth ${was.points} points in the attempts' version and ${q.points} in this one; a regrade cannot change what a question is worth.`,
           );
-        await addItem(tx, regrade.id, versionId, a.id, q);
+        // Each attempt is regraded on its own variant (the worker reads it the same way, grading/worker.ts).
+        await addItem(tx, regrade.id, versionId, a.id, questionForAttempt(q, a.seed));
       }
     }
     const pending = await tx.regradeItem.count({ where: { regradeId: regrade.id, status: "pending" } });

@@ -1,10 +1,11 @@
 // The rubric validity suite: proof that the shipped quiz's seven parameter-task rubrics order answers the way a
 // fair human grader would. Each task's synthetic answers (synthetic-answers.ts) are graded by the real grader
-// (headless Chromium, the default render size), and:
+// (headless Chromium, the default render size), and must break none of the fairness rules of fairness.ts, the same
+// rules "Test this question" applies to an instructor's drafted rubric:
 //   - the reference earns at least 90% of the automatic points;
 //   - each criterion broken alone loses (at least three quarters of) its points and the others keep 80% of theirs;
 //   - a careful student's small slips (a few degrees, a few percent, a hundredth wider) keep at least 80%;
-//   - doing nothing earns at most 70%, and at least 20 points less than the reference;
+//   - doing nothing earns at most 70%, and at least 20 points (of 100) less than the reference;
 //   - random settings of the enabled controls earn at most 60%.
 // A rubric that fails is fixed in the quiz file, never here. The table is written to
 // test-results/grading/validity.md (and .json) for the closing note.
@@ -14,6 +15,7 @@ import { fileURLToPath } from "node:url";
 import type { ParameterTask } from "@volumevisual/quiz-schema";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { loadConfig } from "../config.ts";
+import { ruleBreaks, type JudgedAnswer } from "./fairness.ts";
 import { parseQuizYaml } from "../quiz/load-yaml.ts";
 import { breakCriterion, perturbations, randomAnswer, seeded, type Submission } from "./synthetic-answers.ts";
 import { ReferenceCache, gradeAnswer, type GradedAnswer } from "./grade-answer.ts";
@@ -78,12 +80,29 @@ async function grade(
   return { ...g, percent };
 }
 
+/** A graded answer as the fairness rules read it. */
+const judged = (
+  g: GradedAnswer & { percent: number },
+  group: JudgedAnswer["group"],
+  label: string,
+  brokenCriterionId?: string,
+): JudgedAnswer => ({
+  group,
+  label,
+  percent: g.percent,
+  criteria: g.criteria
+    .filter((c) => !c.pending)
+    .map((c) => ({ criterionId: c.id, points: c.points, maxPoints: c.maxPoints })),
+  brokenCriterionId,
+});
+const why = (g: GradedAnswer) => g.criteria.map((c) => `${c.id} ${c.points}/${c.maxPoints}: ${c.comment}`).join("\n");
+
 describe.each(tasks.map((t) => [t.id, t] as const))("the rubric of %s", (_id, task) => {
   let reference: GradedAnswer & { percent: number };
 
   it("gives the reference at least 90% of the automatic points", async () => {
     reference = await grade(task, { name: "the reference", params: task.reference });
-    expect(reference.percent).toBeGreaterThanOrEqual(90);
+    expect(ruleBreaks(judged(reference, "reference", "the reference"), null), why(reference)).toEqual([]);
   });
 
   it.each(task.rubric.criteria.filter((c) => c.kind !== "manual").map((c) => [c.id, c] as const))(
@@ -94,37 +113,26 @@ describe.each(tasks.map((t) => [t.id, t] as const))("the rubric of %s", (_id, ta
         ...broken,
         name: `${criterion.id} broken (${broken.name}${broken.unlocked ? "; a locked control" : ""})`,
       });
-      const own = g.criteria.find((c) => c.id === criterion.id)!;
-      expect(own.points, own.comment).toBeLessThanOrEqual(0.25 * own.maxPoints);
-      const others = g.criteria.filter((c) => c.id !== criterion.id && !c.pending);
-      const kept = others.reduce((n, c) => n + c.points, 0);
-      const max = others.reduce((n, c) => n + c.maxPoints, 0);
-      expect(kept, others.map((c) => `${c.id}: ${c.comment}`).join("\n")).toBeGreaterThanOrEqual(0.8 * max);
+      expect(ruleBreaks(judged(g, "broken", broken.name, criterion.id), null), why(g)).toEqual([]);
     },
   );
 
   it.each(perturbations(task).map((p) => [p.name, p] as const))("keeps at least 80% when %s", async (_n, p) => {
     const g = await grade(task, p);
-    expect(
-      g.percent,
-      g.criteria.map((c) => `${c.id} ${c.points}/${c.maxPoints}: ${c.comment}`).join("\n"),
-    ).toBeGreaterThanOrEqual(80);
+    expect(ruleBreaks(judged(g, "perturbed", p.name), null), why(g)).toEqual([]);
   });
 
   it("gives doing nothing at most 70%, and at least 20 points less than the reference", async () => {
     const g = await grade(task, { name: "the initial state (nothing done)", params: task.scene.initial });
-    expect(g.percent).toBeLessThanOrEqual(70);
-    expect(reference.points - g.points).toBeGreaterThanOrEqual(20);
+    expect(ruleBreaks(judged(g, "start", "doing nothing"), reference.percent), why(g)).toEqual([]);
   });
 
   it(`gives random settings of the enabled controls at most 60% (${RANDOM_ANSWERS} seeded tries)`, async () => {
     const random = seeded(task.id.charCodeAt(1) * 7919 + task.id.length);
     for (let i = 0; i < RANDOM_ANSWERS; i++) {
-      const g = await grade(task, randomAnswer(task, random, `random settings #${i + 1}`));
-      expect(
-        g.percent,
-        g.criteria.map((c) => `${c.id} ${c.points}/${c.maxPoints}: ${c.comment}`).join("\n"),
-      ).toBeLessThanOrEqual(60);
+      const r = randomAnswer(task, random, `random settings #${i + 1}`);
+      const g = await grade(task, r);
+      expect(ruleBreaks(judged(g, "random", r.name), null), why(g)).toEqual([]);
     }
   });
 });

@@ -1,6 +1,8 @@
 // The grading worker: claims a batch of jobs on one data set, keeps their lease alive while it works, grades each
 // answer (grade-answer.ts) and ends its job (finish-job.ts). Every job logs one line with its timings. Stopping
 // finishes the job in hand and gives the rest of the batch back untried, so another worker takes them at once.
+// When no job is due it runs an instructor's question test (authoring/question-tests/worker-step.ts), which lets
+// jobs that come due go first.
 import type { ParameterTask, RenderParams } from "@volumevisual/quiz-schema";
 import { sql, type Db } from "../db/client.ts";
 import {
@@ -12,8 +14,10 @@ import {
   type BackoffPolicy,
   type Claimed,
 } from "../jobs/lease-queue.ts";
+import { questionTestRound } from "../authoring/question-tests/worker-step.ts";
 import type { Logger } from "../logger.ts";
 import { storedAnswerValue } from "../quiz/answers-read.ts";
+import { attemptQuestion } from "../quiz/attempt-questions.ts";
 import { quizVersion } from "../quiz/quiz-store.ts";
 import { GradingFailure, failureOf } from "./failures.ts";
 import { failRegradeItem, finishFailed, finishGraded, type HeldJob, type Timings } from "./finish-job.ts";
@@ -82,7 +86,10 @@ export function startGradingWorker(o: GradingWorkerOptions): GradingWorker {
     quizVersionId: string;
   }): Promise<{ question: ParameterTask; params: RenderParams }> {
     const { questions } = await quizVersion(o.db, job.quizVersionId);
-    const question = questions.get(job.questionId);
+    const attempt = await o.db.attempt.findUnique({ where: { id: job.attemptId }, select: { seed: true } });
+    if (!attempt) throw new GradingFailure("invalid-submission", "The attempt of this answer no longer exists.");
+    // The attempt's variant: graded against its own reference and rubric, never the question's.
+    const question = attemptQuestion(questions, job.questionId, attempt.seed);
     if (!question || question.kind !== "parameter-task")
       throw new GradingFailure("invalid-submission", `The quiz has no parameter task "${job.questionId}" to grade.`);
     const stored = await o.db.answer.findUnique({
@@ -154,7 +161,7 @@ export function startGradingWorker(o: GradingWorkerOptions): GradingWorker {
     );
   }
 
-  async function round(): Promise<number> {
+  async function gradingRound(): Promise<number> {
     if (stopping) return 0;
     const ended = await endExhausted(pool, GRADING_QUEUE);
     if (ended.length > 0) await failExhaustedRegradeItems(ended);
@@ -189,6 +196,28 @@ export function startGradingWorker(o: GradingWorkerOptions): GradingWorker {
     });
     for (const j of jobs)
       await o.db.$transaction((tx) => failRegradeItem(tx, j.regradeId!, j, `worker-lost: ${j.detail ?? ""}`));
+  }
+
+  const questionTests = questionTestRound({
+    db: o.db,
+    pool,
+    log: o.log,
+    renderer: o.renderer,
+    references,
+    size: o.size,
+    workerId: o.workerId,
+    leaseMs: o.leaseMs,
+    retry: o.retry,
+    stopping: () => stopping,
+    gradeFirst: async () => {
+      // Every answer due now first; the test goes on once none is left.
+      while (!stopping && (await gradingRound()) > 0) continue;
+    },
+  });
+
+  async function round(): Promise<number> {
+    const graded = await gradingRound();
+    return graded > 0 || stopping ? graded : questionTests();
   }
 
   const poller = startPoller({

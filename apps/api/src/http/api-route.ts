@@ -29,7 +29,7 @@ export interface BinaryBody {
   /** Other media types the handler writes when the query asks for them (a CSV download of the same figures). */
   alternatives?: readonly string[];
 }
-type Responses = Partial<Record<200 | 201 | 204, Schema | null | BinaryBody>>;
+type Responses = Partial<Record<200 | 201 | 202 | 204, Schema | null | BinaryBody>>;
 type Out<S> = S extends Schema ? z.output<S> : undefined;
 
 export type Reply<R extends Responses> = {

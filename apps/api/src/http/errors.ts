@@ -1,4 +1,6 @@
 // API errors: one JSON shape, `{ "error": { "code", "message" } }`, with the right status and never a stack trace.
+// An error may carry `details`, a value of a schema of packages/quiz-schema that the route's documentation names
+// (e.g. the issues that keep a draft from being published), sent as `error.details`.
 import type { ErrorRequestHandler, RequestHandler } from "express";
 import { hasUnstorableCharacter, UNSTORABLE_MESSAGE } from "@volumevisual/quiz-schema";
 import type { z } from "zod";
@@ -11,6 +13,7 @@ export class HttpError extends Error {
     readonly status: number,
     readonly code: string,
     message: string,
+    readonly details?: unknown,
   ) {
     super(message);
   }
@@ -20,7 +23,10 @@ export const badRequest = (message: string, code = "invalid_request") => new Htt
 export const unauthorized = (message = "Sign in first.") => new HttpError(401, "unauthenticated", message);
 export const forbidden = (message = "You may not do this.") => new HttpError(403, "forbidden", message);
 export const notFound = (message = "Not found.") => new HttpError(404, "not_found", message);
-export const conflict = (message: string, code = "conflict") => new HttpError(409, code, message);
+export const conflict = (message: string, code = "conflict", details?: unknown) =>
+  new HttpError(409, code, message, details);
+export const unprocessable = (message: string, code = "unprocessable", details?: unknown) =>
+  new HttpError(422, code, message, details);
 
 /** Formats zod issues as one readable sentence: `body.answers[0].value: Expected number, received string`. */
 export function describeZodError(error: z.ZodError, root = "body"): string {
@@ -85,7 +91,8 @@ export function errorHandler(log: Logger): ErrorRequestHandler {
     }
     if (err instanceof HttpError) {
       if (err.status >= 500) log.error({ err, path: req.path }, err.message);
-      res.status(err.status).json({ error: { code: err.code, message: err.message } });
+      const details = err.details === undefined ? {} : { details: err.details };
+      res.status(err.status).json({ error: { code: err.code, message: err.message, ...details } });
       return;
     }
     // Body-parser and friends signal client errors with `status`/`type` (e.g. malformed JSON, body too large).

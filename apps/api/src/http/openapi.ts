@@ -14,6 +14,10 @@ const ErrorSchema = z.object({
   error: z.object({
     code: z.string().meta({ description: "Stable, machine-readable, e.g. stale_version" }),
     message: z.string().meta({ description: "A sentence for people" }),
+    details: z
+      .unknown()
+      .optional()
+      .meta({ description: "Where the route says so: what the error is about, e.g. a draft's issues" }),
   }),
 });
 named.add(ErrorSchema, { id: "Error" });
@@ -24,6 +28,7 @@ const errorText: Record<number, string> = {
   403: "The session's role may not do this",
   404: "No such resource in this course (or not yours)",
   409: "Conflicts with the current state (the code says which)",
+  422: "Understood but cannot be done as it is (details says why)",
   429: "Too many requests of this client at once; Retry-After says when to ask again",
   503: "The server is starting, busy, or its database cannot answer now; Retry-After says when to ask again",
 };

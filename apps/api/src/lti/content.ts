@@ -1,5 +1,6 @@
-// What an LTI link can open: an installed quiz or a data set of the shipped catalogue. The deep-linking picker and
-// the link set-up page list them; a launch checks that the one its link names still exists.
+// What an LTI link can open: a shipped quiz, a published quiz of the link's own course, or a data set of the
+// shipped catalogue. The deep-linking picker and the link set-up page list them; a launch checks that the one its
+// link names still exists and may be placed in its course (a course quiz never opens in another course).
 import { resolve } from "node:path";
 import { cataloguePaths, loadCatalogue, type Catalogue } from "@volumevisual/datasets";
 import type { Config } from "../config.ts";
@@ -31,8 +32,19 @@ export interface DatasetChoice {
 export type LinkContent =
   { kind: "quiz"; quizId: string; title: string } | { kind: "study"; datasetId: string; title: string };
 
-export async function quizChoices(db: Db): Promise<QuizChoice[]> {
-  const rows = await db.quiz.findMany({ where: { archivedAt: null }, orderBy: { title: "asc" }, select: { id: true } });
+/** The quizzes a course may place: every shipped one and the course's own published ones, none archived. */
+const placeableIn = (courseId: string | null) => ({
+  archivedAt: null,
+  currentHash: { not: "" },
+  OR: [{ courseId: null }, ...(courseId !== null ? [{ courseId }] : [])],
+});
+
+export async function quizChoices(db: Db, courseId: string | null): Promise<QuizChoice[]> {
+  const rows = await db.quiz.findMany({
+    where: placeableIn(courseId),
+    orderBy: [{ title: "asc" }, { id: "asc" }],
+    select: { id: true },
+  });
   const out: QuizChoice[] = [];
   for (const r of rows) {
     const v = await quizVersion(db, await currentQuizVersionId(db, r.id));
@@ -71,18 +83,36 @@ export async function datasetChoices(config: Pick<Config, "DATASETS_ROOT" | "DAT
   }));
 }
 
-/** What a quiz or data set id names, or null when it is not installed (any more). */
+/** Why a quiz cannot be placed in a course, for the person who tried: gone, another course's, or unpublished. */
+export type QuizRefusal = "missing" | "other_course" | "unpublished";
+
+/**
+ * What a quiz or data set id names, or null when it is not installed (any more); a quiz also only when the
+ * course (null: one not known yet) may place it. `refusal` says why a quiz was refused.
+ */
 export async function findContent(
   db: Db,
   config: Pick<Config, "DATASETS_ROOT" | "DATA_DIR">,
   want: { quizId?: string | undefined; datasetId?: string | undefined },
+  courseId: string | null,
+  refusal?: { reason?: QuizRefusal },
 ): Promise<LinkContent | null> {
   if (want.quizId) {
     const q = await db.quiz.findUnique({
       where: { id: want.quizId },
-      select: { id: true, title: true, archivedAt: true },
+      select: { id: true, title: true, archivedAt: true, courseId: true, currentHash: true },
     });
-    return q && !q.archivedAt ? { kind: "quiz", quizId: q.id, title: q.title } : null;
+    const reason: QuizRefusal | null =
+      !q || q.archivedAt
+        ? "missing"
+        : q.courseId !== null && q.courseId !== courseId
+          ? "other_course"
+          : q.currentHash === ""
+            ? "unpublished"
+            : null;
+    if (reason === null && q) return { kind: "quiz", quizId: q.id, title: q.title };
+    if (refusal) refusal.reason = reason ?? "missing";
+    return null;
   }
   if (want.datasetId) {
     const d = (await catalogueFor(config)).get(want.datasetId);

@@ -8,7 +8,7 @@ import type { Db } from "../db/client.ts";
 import { retryOnUniqueViolation } from "../db/retry.ts";
 import { createSession, type CreatedSession } from "../auth/session.ts";
 import { LaunchError, displayNameOf, type Launch } from "./claims.ts";
-import { findContent, requestedContent, type LinkContent } from "./content.ts";
+import { findContent, requestedContent, type LinkContent, type QuizRefusal } from "./content.ts";
 import { deepLinkToken, linkSetupToken } from "./deep-linking.ts";
 import { learnFrameOrigins } from "./frame-ancestors.ts";
 import { mapRoles } from "./roles.ts";
@@ -88,15 +88,34 @@ async function resolveLink(db: Db, config: LaunchConfig, launch: Launch): Promis
   if (existing) return { existing, content: null };
   const wanted = requestedContent(launch.custom, launch.targetLinkUri);
   if (!wanted) return { existing: null, content: null };
-  const content = await findContent(db, config, wanted);
-  if (!content)
-    throw new LaunchError(
-      "unknown_content",
-      `This link opens ${wanted.quizId ? `the quiz "${wanted.quizId}"` : `the data set "${wanted.datasetId ?? ""}"`}, which is not installed on this VolumeVisual server.`,
-      "Ask your instructor to pick the activity again.",
-      404,
-    );
+  const refusal: { reason?: QuizRefusal } = {};
+  const content = await findContent(db, config, wanted, course?.id ?? null, refusal);
+  if (!content) throw contentRefused(wanted, refusal.reason ?? "missing");
   return { existing: null, content };
+}
+
+/** The error page's words for a link whose quiz or data set this course cannot open. */
+export function contentRefused(wanted: { quizId?: string; datasetId?: string }, reason: QuizRefusal): LaunchError {
+  if (wanted.quizId && reason === "other_course")
+    return new LaunchError(
+      "unknown_content",
+      `This link opens the quiz "${wanted.quizId}", which belongs to another course: a course's own quizzes open only in that course.`,
+      "Ask your instructor to duplicate the quiz into this course and link the copy.",
+      403,
+    );
+  if (wanted.quizId && reason === "unpublished")
+    return new LaunchError(
+      "unknown_content",
+      `This link opens the quiz "${wanted.quizId}", which has not been published yet.`,
+      "Ask your instructor to publish the quiz, then open the link again.",
+      409,
+    );
+  return new LaunchError(
+    "unknown_content",
+    `This link opens ${wanted.quizId ? `the quiz "${wanted.quizId}"` : `the data set "${wanted.datasetId ?? ""}"`}, which is not installed on this VolumeVisual server.`,
+    "Ask your instructor to pick the activity again.",
+    404,
+  );
 }
 
 export type LaunchConfig = Pick<Config, "DATASETS_ROOT" | "DATA_DIR">;

@@ -15,6 +15,7 @@ import { conflict } from "../http/errors.ts";
 import { assertSurveyAllowsStart } from "../survey/placement-survey.ts";
 import { attemptColumns, attemptFor, type AttemptRow, type PlacementRow } from "./access.ts";
 import { answerRecord } from "./answers-read.ts";
+import { quizForAttempt } from "./attempt-questions.ts";
 import { keyRevealedTo, releasedResults } from "./results.ts";
 import { currentQuizVersionId, quizVersion } from "./quiz-store.ts";
 import { computeDeadline, effectiveSettings, parseOverrides } from "./settings.ts";
@@ -124,17 +125,19 @@ export async function readAttemptFor(db: Db, auth: Auth, attemptId: string): Pro
 
 export async function attemptView(db: Db, attempt: AttemptRow, forStaff: boolean): Promise<AttemptView> {
   const version = await quizVersion(db, attempt.quizVersionId);
+  // The attempt's own variant of each parameter task: its prompt and graded aspects, and its key in the results.
+  const quiz = quizForAttempt(version.quiz, attempt.seed);
   const answers = await db.answer.findMany({ where: { attemptId: attempt.id }, orderBy: { questionId: "asc" } });
   return {
     attempt: attemptSummary(attempt, forStaff),
     serverTime: new Date().toISOString(),
-    quiz: toStudentQuiz(version.quiz, attemptOrder(version.quiz, attempt.seed)),
+    quiz: toStudentQuiz(quiz, attemptOrder(quiz, attempt.seed)),
     answers: answers.map(answerRecord),
     // Staff hold the key anyway; a student gets it only when no attempt of theirs can still use it. Questions
     // released on their own show before the attempt is (quiz/results.ts).
     results:
       attempt.status === "submitted"
-        ? await releasedResults(db, attempt, version.quiz, async () => forStaff || (await keyRevealedTo(db, attempt)))
+        ? await releasedResults(db, attempt, quiz, async () => forStaff || (await keyRevealedTo(db, attempt)))
         : null,
   };
 }

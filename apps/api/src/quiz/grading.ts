@@ -17,6 +17,7 @@ import type { Auth } from "../auth/session.ts";
 import type { Db } from "../db/client.ts";
 import { Prisma } from "../generated/prisma/client.ts";
 import { badRequest, conflict, notFound } from "../http/errors.ts";
+import { attemptQuestion } from "./attempt-questions.ts";
 import { scoresOf, type StoredImages } from "./score-views.ts";
 import { parseOverrides } from "./settings.ts";
 import { quizVersion } from "./quiz-store.ts";
@@ -165,9 +166,12 @@ async function writeReleasedGrade(tx: Tx, a: AttemptForTotal): Promise<void> {
 }
 
 /** Locks a submitted-or-running attempt's row for a score change. */
-export async function lockAttempt(tx: Tx, attemptId: string): Promise<{ status: string; quizVersionId: string }> {
-  const rows = await tx.$queryRaw<{ status: string; quizVersionId: string }[]>`
-    SELECT status::text AS status, "quizVersionId" FROM "Attempt" WHERE id = ${attemptId}::uuid FOR UPDATE`;
+export async function lockAttempt(
+  tx: Tx,
+  attemptId: string,
+): Promise<{ status: string; quizVersionId: string; seed: number }> {
+  const rows = await tx.$queryRaw<{ status: string; quizVersionId: string; seed: number }[]>`
+    SELECT status::text AS status, "quizVersionId", seed FROM "Attempt" WHERE id = ${attemptId}::uuid FOR UPDATE`;
   const row = rows[0];
   if (!row) throw notFound("No such attempt.");
   return row;
@@ -200,7 +204,8 @@ export async function scoreQuestionIn(
   const a = await lockAttempt(tx, attemptId);
   if (a.status !== "submitted") throw conflict("Only submitted attempts can be scored.", "not_submitted");
   const { questions } = await quizVersion(db, a.quizVersionId);
-  const q = questions.get(questionId);
+  // Criteria points are checked against the rubric of the attempt's own variant.
+  const q = attemptQuestion(questions, questionId, a.seed);
   if (!q) throw notFound(`This quiz has no question "${questionId}".`);
   const adjustment = input.adjustment ?? 0;
   let criteria: CriterionResult[] = [];

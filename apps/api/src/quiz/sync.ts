@@ -30,7 +30,15 @@ export async function syncQuizzes(db: Db, dir: string, log?: Logger): Promise<Sy
       await tx.$executeRaw`SELECT pg_advisory_xact_lock(${SYNC_LOCK})`;
       const synced: SyncResult["synced"] = [];
       for (const { quiz, file, hash } of quizzes) {
-        const existing = await tx.quiz.findUnique({ where: { id: quiz.id }, select: { currentHash: true } });
+        const existing = await tx.quiz.findUnique({
+          where: { id: quiz.id },
+          select: { currentHash: true, courseId: true },
+        });
+        // A file must never take over a course's own quiz of the same id (those ids are "c-" and random).
+        if (existing?.courseId) {
+          log?.error({ quizFile: file }, `${file}: the id "${quiz.id}" is a course's quiz; rename the file's id`);
+          continue;
+        }
         await tx.quizVersion.upsert({
           where: { quizId_contentHash: { quizId: quiz.id, contentHash: hash } },
           create: {
@@ -56,7 +64,11 @@ export async function syncQuizzes(db: Db, dir: string, log?: Logger): Promise<Sy
       // stay readable. Quizzes synced from other directories are not this sync's business.
       const present = new Set(quizzes.map((q) => q.quiz.id));
       const here = quizFileName(dir.replace(/\/+$/, ""));
-      const stale = await tx.quiz.findMany({ where: { archivedAt: null }, select: { id: true, sourcePath: true } });
+      // Course quizzes (apps/api/src/authoring/) have no file: only shipped ones can have lost theirs.
+      const stale = await tx.quiz.findMany({
+        where: { archivedAt: null, courseId: null },
+        select: { id: true, sourcePath: true },
+      });
       const archived = stale
         .filter((q) => dirname(q.sourcePath) === here && !present.has(q.id) && !failedFiles.has(q.sourcePath))
         .map((q) => q.id);

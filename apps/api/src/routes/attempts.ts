@@ -1,5 +1,6 @@
 // One attempt: read or resume it, save answers, submit; and for staff, the full review, scoring and release.
 import {
+  chosenVariantId,
   AttemptSummarySchema,
   AttemptViewSchema,
   QuestionIdSchema,
@@ -17,6 +18,7 @@ import { releaseAttempts } from "../dashboard/release.ts";
 import { defineRoute } from "../http/api-route.ts";
 import { isStaff } from "../quiz/access.ts";
 import { answerRecord } from "../quiz/answers-read.ts";
+import { quizForAttempt } from "../quiz/attempt-questions.ts";
 import { attemptSummary, attemptView, readAttemptFor } from "../quiz/attempts.ts";
 import { scoreQuestion } from "../quiz/grading.ts";
 import { questionCounts } from "../quiz/placements.ts";
@@ -105,11 +107,17 @@ export function attemptRoutes(ctx: AppContext): Router {
         db().user.findUniqueOrThrow({ where: { id: a.userId }, select: { id: true, displayName: true } }),
         questionCounts(db(), [a.id]),
       ]);
+      const variants: Record<string, string> = {};
+      for (const q of quiz.questions) {
+        const id = chosenVariantId(q, a.seed);
+        if (id !== null) variants[q.id] = id;
+      }
       return {
         status: 200 as const,
         body: {
           attempt: { ...attemptSummary(a, true), student, questions: counts(a.id) },
-          quiz,
+          quiz: quizForAttempt(quiz, a.seed),
+          variants,
           answers: answers.map(answerRecord),
           scores,
         },

@@ -3,15 +3,22 @@
 // in; students A and B, a TA and an instructor of course X; a student and an instructor of course Y. Resources
 // belong to course X: a placement, A's running attempt, B's submitted attempt. Every reply to a student or to
 // nobody is also searched for answer keys, rubrics, reference parameters and notes.
+import { createHash } from "node:crypto";
 import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { defaultRenderParams, type AttemptView } from "@volumevisual/quiz-schema";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
+import { newCourseQuizId, starterQuiz } from "../authoring/course-quizzes.ts";
+import { courseImageUrl, imageFileName } from "../authoring/images/course-images.ts";
+import { diskImageStorage } from "../authoring/images/image-storage.ts";
+import { publishCourseQuiz } from "../authoring/publish.ts";
 import { declaredRoutes } from "../http/api-route.ts";
+import { currentQuizVersionId, quizVersion } from "../quiz/quiz-store.ts";
 import { anonymous, type Client } from "../testing/clients.ts";
 import { testCourse } from "../testing/course.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
+import { courseImageDir } from "./course-images.ts";
 
 type Actor = "anon" | "studentA" | "studentB" | "ta" | "instructor" | "studentY" | "instructorY";
 const ACTORS: Actor[] = ["anon", "studentA", "studentB", "ta", "instructor", "studentY", "instructorY"];
@@ -33,6 +40,18 @@ interface Ids {
   /** Regrade requests on B's attempt: one open (to escalate), one escalated (for an instructor to resolve). */
   requestOpen: string;
   requestEscalated: string;
+  /** Course X's images: one to fetch (its URL), one to delete. */
+  courseImageUrl: string;
+  courseImageToDelete: string;
+  /** Course quizzes of course X: one published (version 1), one to save a draft of, one to publish, one to delete. */
+  courseQuiz: string;
+  courseQuizDraft: { id: string; updatedAt: string };
+  courseQuizToPublish: string;
+  courseQuizToDelete: string;
+  /** A course quiz of X whose draft holds the paper's q6, a finished question test of it, and q6 to test. */
+  testQuiz: string;
+  questionTest: string;
+  testQuestion: unknown;
 }
 
 interface Rule {
@@ -398,6 +417,112 @@ const RULES: Record<string, Rule> = {
     path: (i) => `/api/placements/${i.placementX}/survey/settings?confirm=1`,
     expect: [401, 403, 403, 403, 204, 403, 404],
   },
+  // Scores a drafted question sent in the body (here one that does not parse: 200 with its issues); no course data.
+  "post /authoring/criterion-scores": {
+    path: () => "/api/authoring/criterion-scores",
+    body: { question: { kind: "parameter-task" }, settings: { reference: renderParams } },
+    expect: [401, 403, 403, 403, 200, 403, 200],
+  },
+  // A drafted reference image: any instructor (it renders the body's parameters, no course data).
+  "post /authoring/render": {
+    path: () => "/api/authoring/render",
+    body: { params: renderParams, mode: "dvr", size: 256 },
+    expect: [401, 403, 403, 403, 200, 403, 200],
+  },
+  // Course images: the upload needs its bytes as the body, so one without any is a 400 for instructors of any course.
+  "post /authoring/images": {
+    path: () => "/api/authoring/images?name=empty.png",
+    expect: [401, 403, 403, 403, 400, 403, 400],
+  },
+  "get /authoring/images": { path: () => "/api/authoring/images", expect: [401, 403, 403, 403, 200, 403, 200] },
+  // instructorY comes first: another course's image is not found for it, then X's instructor deletes it.
+  "delete /authoring/images/:id": {
+    path: (i) => `/api/authoring/images/${i.courseImageToDelete}`,
+    expect: [401, 403, 403, 403, 204, 403, 404],
+  },
+  // The bytes of X's image: every member of X, nobody else.
+  "get /course-images/:courseId/:file": {
+    path: (i) => i.courseImageUrl,
+    expect: [401, 200, 200, 200, 200, 404, 404],
+  },
+  "get /authoring/quizzes": { path: () => "/api/authoring/quizzes", expect: [401, 403, 403, 403, 200, 403, 200] },
+  "post /authoring/quizzes": {
+    path: () => "/api/authoring/quizzes",
+    body: { title: "Authz quiz" },
+    expect: [401, 403, 403, 403, 201, 403, 201],
+  },
+  // A course quiz's draft (answer keys and all): X's instructor only; for instructorY it does not exist.
+  "get /authoring/quizzes/:quizId": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuiz}`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "put /authoring/quizzes/:quizId/draft": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuizDraft.id}/draft`,
+    body: (i: Ids) => ({ draft: { title: "Half written" }, baseUpdatedAt: i.courseQuizDraft.updatedAt }),
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "patch /authoring/quizzes/:quizId": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuizDraft.id}`,
+    body: { title: "Renamed" },
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "delete /authoring/quizzes/:quizId": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuizToDelete}`,
+    expect: [401, 403, 403, 403, 204, 403, 404],
+  },
+  "post /authoring/quizzes/:quizId/publish": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuizToPublish}/publish`,
+    body: { note: "first" },
+    expect: [401, 403, 403, 403, 201, 403, 404],
+  },
+  "get /authoring/quizzes/:quizId/versions": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuiz}/versions`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "get /authoring/quizzes/:quizId/versions/:number": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuiz}/versions/1`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  // Reuse: the bank lists what each instructor may read; copying and exports reach X's quiz only for X's instructor.
+  "get /authoring/bank": { path: () => "/api/authoring/bank", expect: [401, 403, 403, 403, 200, 403, 200] },
+  "post /authoring/quizzes/:quizId/copy-questions": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuiz}/copy-questions`,
+    body: { fromQuizId: "volumevisual-paper", questionIds: ["q2"] },
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "post /authoring/quizzes/import": {
+    path: () => "/api/authoring/quizzes/import",
+    body: {
+      yaml: "schemaVersion: 1\nid: authz-import\ntitle: Imported\nquestions:\n  - { id: q1, kind: text, points: 1, prompt: Why? }\n",
+    },
+    expect: [401, 403, 403, 403, 201, 403, 201],
+  },
+  "get /authoring/quizzes/:quizId/export.yaml": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuiz}/export.yaml`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "get /authoring/quizzes/:quizId/export.qti.zip": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuiz}/export.qti.zip?version=1`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "get /authoring/quizzes/:quizId/export.moodle.xml": {
+    path: (i) => `/api/authoring/quizzes/${i.courseQuiz}/export.moodle.xml?version=1`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  // "Test this question": past answers of a quiz without placements (nothing to render, should a worker run it).
+  "post /authoring/quizzes/:quizId/tests": {
+    path: (i) => `/api/authoring/quizzes/${i.testQuiz}/tests`,
+    body: (i: Ids) => ({ kind: "past_answers", questionId: "q6", question: i.testQuestion }),
+    expect: [401, 403, 403, 403, 202, 403, 404],
+  },
+  "get /authoring/quizzes/:quizId/tests": {
+    path: (i) => `/api/authoring/quizzes/${i.testQuiz}/tests?questionId=q6`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
+  "get /authoring/quizzes/:quizId/tests/:testId": {
+    path: (i) => `/api/authoring/quizzes/${i.testQuiz}/tests/${i.questionTest}`,
+    expect: [401, 403, 403, 403, 200, 403, 404],
+  },
   // Last: it ends the caller's session.
   "delete /session": { path: () => "/api/session", expect: [401, 204, 204, 204, 204, 204, 204] },
 };
@@ -476,6 +601,9 @@ beforeAll(async () => {
     regradeToCancel: (await regrade()).id,
     ...(await rubricFixtures(x.placementId)),
     ...(await regradeRequestFixtures(x.placementId, attemptB.id)),
+    ...(await courseImageFixtures(x.courseId)),
+    ...(await courseQuizFixtures(x.courseId, x.instructor.userId)),
+    ...(await questionTestFixtures(x.courseId)),
   };
 });
 
@@ -510,6 +638,71 @@ async function regradeRequestFixtures(placementId: string, attemptId: string) {
       })
     ).id;
   return { requestOpen: await request("q3", "open"), requestEscalated: await request("q1", "escalated") };
+}
+/** Two images of course X, stored as an upload stores them (the upload's own route is under test). */
+async function courseImageFixtures(courseId: string) {
+  const storage = diskImageStorage(courseImageDir(server.ctx));
+  const image = async (n: number) => {
+    const bytes = Buffer.concat([TINY_PNG, Buffer.from(`#${n}`)]);
+    const sha256 = createHash("sha256").update(bytes).digest("hex");
+    const row = await server.ctx.db().courseImage.create({
+      data: {
+        courseId,
+        sha256,
+        originalName: `${n}.png`,
+        contentType: "image/png",
+        bytes: bytes.length,
+        width: 1,
+        height: 1,
+      },
+    });
+    await storage.put(courseId, imageFileName(row), bytes);
+    return row;
+  };
+  const kept = await image(1);
+  return { courseImageUrl: courseImageUrl(kept), courseImageToDelete: (await image(2)).id };
+}
+/** Course quizzes of course X, made and published directly (their own routes are under test). */
+async function courseQuizFixtures(courseId: string, userId: string) {
+  const db = server.ctx.db();
+  const quiz = async () => {
+    const id = newCourseQuizId();
+    const row = await db.quiz.create({
+      data: { id, title: "Fixture", courseId, draft: starterQuiz(id, "Fixture"), draftUpdatedAt: new Date() },
+    });
+    return { id, updatedAt: row.draftUpdatedAt!.toISOString() };
+  };
+  const published = await quiz();
+  await publishCourseQuiz(db, { userId, courseId }, published.id, { note: "", acceptUntestedOrUnfair: false });
+  return {
+    courseQuiz: published.id,
+    courseQuizDraft: await quiz(),
+    courseQuizToPublish: (await quiz()).id,
+    courseQuizToDelete: (await quiz()).id,
+  };
+}
+/** A course quiz whose draft is the paper's q6, with a finished question test (made directly; no worker runs here). */
+async function questionTestFixtures(courseId: string) {
+  const db = server.ctx.db();
+  const paper = await quizVersion(db, await currentQuizVersionId(db, "volumevisual-paper"));
+  const q6 = paper.questions.get("q6")!;
+  const id = newCourseQuizId();
+  await db.quiz.create({
+    data: { id, title: "Tested", courseId, draft: { ...paper.quiz, id, questions: [q6] }, draftUpdatedAt: new Date() },
+  });
+  const test = await db.questionTest.create({
+    data: {
+      courseId,
+      quizId: id,
+      questionId: "q6",
+      kind: "validity",
+      question: q6,
+      status: "done",
+      result: { rows: [], warnings: [], fair: true },
+      finishedAt: new Date(),
+    },
+  });
+  return { testQuiz: id, questionTest: test.id, testQuestion: q6 };
 }
 afterAll(async () => {
   await server?.close();

@@ -2,6 +2,12 @@
 import { Router } from "express";
 import type { AppContext } from "../context.ts";
 import { attemptRoutes } from "./attempts.ts";
+import { authoringCriteriaRoutes } from "./authoring-criteria.ts";
+import { authoringExchangeRoutes } from "./authoring-exchange.ts";
+import { authoringQuizRoutes } from "./authoring-quizzes.ts";
+import { authoringRenderRoutes } from "./authoring-render.ts";
+import { authoringTestRoutes } from "./authoring-tests.ts";
+import { courseImageRoutes } from "./course-images.ts";
 import { dashboardOverviewRoutes } from "./dashboard-overview.ts";
 import { dashboardQuestionRoutes } from "./dashboard-questions.ts";
 import { dashboardRequestRoutes } from "./dashboard-requests.ts";
@@ -40,5 +46,11 @@ export function apiRoutes(ctx: AppContext): Router {
   router.use(statisticsRoutes(ctx));
   router.use(surveyRoutes(ctx));
   router.use(studentTagRoutes(ctx));
+  router.use(authoringQuizRoutes(ctx));
+  router.use(authoringCriteriaRoutes(ctx));
+  router.use(authoringRenderRoutes(ctx));
+  router.use(authoringTestRoutes(ctx));
+  router.use(courseImageRoutes(ctx));
+  router.use(authoringExchangeRoutes(ctx));
   return router;
 }

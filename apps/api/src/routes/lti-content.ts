@@ -5,7 +5,7 @@ import express, { Router, type Request, type Response } from "express";
 import type { AppContext } from "../context.ts";
 import { retryOnUniqueViolation } from "../db/retry.ts";
 import { LaunchError } from "../lti/claims.ts";
-import { datasetChoices, findContent, quizChoices } from "../lti/content.ts";
+import { datasetChoices, findContent, quizChoices, type QuizRefusal } from "../lti/content.ts";
 import { lmsFrameAncestors } from "../lti/frame-ancestors.ts";
 import {
   contentItems,
@@ -38,7 +38,11 @@ const handoffOf = (body: Record<string, unknown>) => {
 export function ltiContentRoutes(ctx: AppContext): Router {
   const router = Router();
   const form = express.urlencoded({ extended: false, limit: "64kb" });
-  const choices = async () => ({ quizzes: await quizChoices(ctx.db()), datasets: await datasetChoices(ctx.config) });
+  // The course's own published quizzes are offered only in that course (lti/content.ts).
+  const choices = async (courseId: string) => ({
+    quizzes: await quizChoices(ctx.db(), courseId),
+    datasets: await datasetChoices(ctx.config),
+  });
 
   const showDeepLinkPicker = async (res: Response, token: string, error?: string) => {
     const request = await readDeepLinkToken(ctx.db(), token);
@@ -48,7 +52,7 @@ export function ltiContentRoutes(ctx: AppContext): Router {
         "This place in your LMS does not accept LTI links (its deep linking request excludes ltiResourceLink).",
         "Add VolumeVisual from a place that accepts external tool links, such as a module or an assignment.",
       );
-    const c = await choices();
+    const c = await choices(request.courseId);
     sendPicker(res, {
       heading: request.title ? `Add VolumeVisual: ${request.title}` : "Add VolumeVisual to your course",
       intro: request.acceptMultiple
@@ -94,7 +98,7 @@ export function ltiContentRoutes(ctx: AppContext): Router {
       if (!cancelled && picks.length === 0) return showDeepLinkPicker(res, token, "Choose at least one activity.");
       if (!request.acceptMultiple && picks.length > 1)
         return showDeepLinkPicker(res, token, "Choose only one activity here.");
-      const items = contentItems(picks, await choices(), request, toolUrls(req, ctx.config).launch);
+      const items = contentItems(picks, await choices(request.courseId), request, toolUrls(req, ctx.config).launch);
       const jwt = await deepLinkingResponse(
         ctx.db(),
         request,
@@ -120,7 +124,7 @@ export function ltiContentRoutes(ctx: AppContext): Router {
       token,
       multiple: false,
       submitLabel: "Use for this link",
-      ...(await choices()),
+      ...(await choices(setup.courseId)),
       ...(error !== undefined && { error }),
     });
   };
@@ -143,12 +147,24 @@ export function ltiContentRoutes(ctx: AppContext): Router {
         throw new LaunchError("not_instructor", "Only the course's instructors can set up this link.", "", 403);
       const pick = picksOf(body)[0];
       if (!pick) return showSetup(res, token, "Choose an activity.");
+      const refusal: { reason?: QuizRefusal } = {};
       const content = await findContent(
         db,
         ctx.config,
         pick.kind === "quiz" ? { quizId: pick.id } : { datasetId: pick.id },
+        setup.courseId,
+        refusal,
       );
-      if (!content) return showSetup(res, token, "That activity is no longer installed; choose another.");
+      if (!content)
+        return showSetup(
+          res,
+          token,
+          refusal.reason === "other_course"
+            ? "That quiz belongs to another course; duplicate it into this course first."
+            : refusal.reason === "unpublished"
+              ? "That quiz is not published yet; publish it first, or choose another."
+              : "That activity is no longer installed; choose another.",
+        );
       const placement = await retryOnUniqueViolation(() =>
         db.resourceLink.upsert({
           where: { courseId_resourceLinkId: { courseId: setup.courseId, resourceLinkId: setup.resourceLinkId } },

@@ -17,6 +17,7 @@ import { repoRoot } from "../db/migrations.ts";
 import { defineRoute } from "../http/api-route.ts";
 import { HttpError, notFound } from "../http/errors.ts";
 import { attemptFor } from "../quiz/access.ts";
+import { attemptQuestion } from "../quiz/attempt-questions.ts";
 import {
   DEFAULT_QUIZ_IMAGE_SIZE,
   QUIZ_IMAGE_SIZES,
@@ -78,7 +79,9 @@ export function quizImageRoutes(ctx: AppContext, store?: QuizImageStore, given?:
   ) {
     const attempt = await attemptFor(ctx.db(), auth, p.attemptId);
     const { questions } = await quizVersion(ctx.db(), attempt.quizVersionId);
-    const question = questions.get(p.questionId);
+    // The attempt's variant: its reference renders from the variant's parameters, and since those are part of the
+    // image's content hash (image-spec.ts imageHash), each variant has its own file and ETag.
+    const question = attemptQuestion(questions, p.questionId, attempt.seed);
     if (!question) throw notFound(`This quiz has no question "${p.questionId}".`);
     const spec = findQuestionImage(question, name);
     if (!spec)

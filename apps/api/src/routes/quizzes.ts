@@ -1,5 +1,5 @@
-// The installed quizzes (from quizzes/*.yaml), for instructors choosing what to place (LTI deep linking,
-// lti/deep-linking.ts).
+// The quizzes staff may place: the shipped ones (from quizzes/*.yaml) and the session course's own published ones
+// (apps/api/src/authoring/), for instructors choosing what to place (LTI deep linking, lti/deep-linking.ts).
 import { Router } from "express";
 import type { AppContext } from "../context.ts";
 import { defineRoute } from "../http/api-route.ts";
@@ -15,9 +15,10 @@ export function quizRoutes(ctx: AppContext): Router {
     summary: "The installed quizzes",
     access: ["ta", "instructor"],
     responses: { 200: QuizListSchema },
-    handler: async () => {
+    handler: async ({ auth }) => {
       const db = ctx.db();
       const rows = await db.quiz.findMany({
+        where: { OR: [{ courseId: null }, { courseId: auth.courseId, currentHash: { not: "" } }] },
         orderBy: { id: "asc" },
         select: { id: true, title: true, archivedAt: true },
       });

@@ -262,6 +262,8 @@ export const BankQuestionSchema = z.object({
   kind: z.enum(["single-choice", "multiple-choice", "text", "parameter-task"]),
   /** The prompt's first line, as text. */
   excerpt: z.string(),
+  /** The whole prompt (Markdown), for the bank's preview; only instructors who may copy the question get it. */
+  prompt: z.string(),
   points: z.number(),
 });
 export type BankQuestion = z.output<typeof BankQuestionSchema>;

@@ -77,8 +77,10 @@ export const GradingAnswerSchema = z.object({
   attemptNumber: z.number().int(),
   student: GradingStudentSchema,
   submittedAt: z.iso.datetime().nullable(),
-  /** The question in its staff form (rubric, reference, notes for graders). */
+  /** The question in its staff form (rubric, reference, notes for graders), with the attempt's variant applied. */
   question: QuestionSchema,
+  /** The variant of a parameter task this attempt got (quiz/variant.ts chosenVariantId); null when it has none. */
+  variantId: z.string().nullable().default(null),
   answer: z.object({ version: z.number().int(), savedAt: z.iso.datetime(), value: AnswerValueSchema }).nullable(),
   score: QuestionScoreSchema.nullable(),
   /** Free points a person added or took on top of the criteria; 0 when none. */

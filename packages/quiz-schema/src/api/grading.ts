@@ -201,7 +201,10 @@ export type StaffAttemptList = z.output<typeof StaffAttemptListSchema>;
 
 export const StaffAttemptViewSchema = z.object({
   attempt: StaffAttemptSchema,
+  /** The quiz as this attempt got it: each parameter task with the attempt's variant applied. */
   quiz: QuizSchema,
+  /** Per question with variants, the id of the one this attempt got (quiz/variant.ts chosenVariantId). */
+  variants: z.record(z.string(), z.string()).default({}),
   answers: z.array(AnswerRecordSchema),
   scores: z.array(QuestionScoreSchema),
 });

@@ -76,6 +76,11 @@ export const QuestionResultSchema = z.object({
   /** Choice questions, when the quiz reveals answers after release. */
   correctOptionIds: z.array(OptionIdSchema).optional(),
   explanation: z.string().optional(),
+  /**
+   * The author's feedback (Markdown) on each option the student chose, in the options' order, under the same rule as
+   * `correctOptionIds`; chosen options without feedback are left out.
+   */
+  optionFeedback: z.array(z.object({ optionId: OptionIdSchema, feedback: z.string() })).optional(),
 });
 export type QuestionResult = z.output<typeof QuestionResultSchema>;
 

@@ -20,10 +20,11 @@ export function chosenVariantId(q: Question, seed: number): string | null {
 
 /** The question as the attempt with `seed` sees and is graded on it: its variant applied, the variant list gone. */
 export function questionForAttempt<Q extends Question>(q: Q, seed: number): Q {
-  if (q.kind !== "parameter-task" || !q.variants || q.variants.length === 0) return q;
-  const task = q as ParameterTask;
-  const v = task.variants![variantIndex(seed, q.id, task.variants!.length)]!;
-  const { variants: _variants, ...rest } = task;
+  if (q.kind !== "parameter-task") return q;
+  const task: ParameterTask = q;
+  const { variants, ...rest } = task;
+  if (!variants || variants.length === 0) return q;
+  const v = variants[variantIndex(seed, q.id, variants.length)]!;
   const resolved: ParameterTask = {
     ...rest,
     prompt: v.prompt ?? task.prompt,
