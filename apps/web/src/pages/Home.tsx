@@ -8,7 +8,7 @@ import {
 } from "@volumevisual/quiz-schema";
 import { useEffect, useState } from "react";
 import { Link } from "../router/router.tsx";
-import { quizPath, studyPath } from "../router/routes.ts";
+import { authoringPath, quizPath, studyPath } from "../router/routes.ts";
 import { useSession } from "../lib/session/session.ts";
 import { studyDatasets } from "../study/data/catalogue.ts";
 import "./pages.css";
@@ -109,6 +109,11 @@ export function Home() {
       {signedIn && session.status === "ready" && session.session && (
         <section className="vv-home__section" aria-labelledby="quizzes">
           <h2 id="quizzes">Quizzes in {session.session.course.title}</h2>
+          {session.session.role === "instructor" && (
+            <p>
+              <Link href={authoringPath()}>Write and publish the course&apos;s own quizzes</Link>
+            </p>
+          )}
           {placements === null && <p role="status">Loading your course's quizzes…</p>}
           {placements?.length === 0 && <p>No quizzes have been placed in this course yet.</p>}
           {placements && placements.length > 0 && (

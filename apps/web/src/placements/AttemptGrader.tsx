@@ -41,6 +41,7 @@ export function AttemptGrader(props: { attempt: StaffAttempt; onChanged: () => v
           attemptId={props.attempt.id}
           question={q}
           answer={review.answers.find((a) => a.questionId === q.id)?.value ?? null}
+          variantId={review.variants[q.id]}
           score={review.scores.find((s) => s.questionId === q.id)}
           submitted={submitted}
           onSaved={(score) => {

@@ -1,6 +1,7 @@
 // The header bar on every page: logo and name (home), the main links, the view hints on the study pages, and who
 // is signed in.
 import { Link } from "../router/router.tsx";
+import { authoringPath } from "../router/routes.ts";
 import { useSession } from "../lib/session/session.ts";
 import { InputHints } from "./InputHints.tsx";
 import { Logo } from "./Logo.tsx";
@@ -17,6 +18,7 @@ const ROLE: Record<string, string> = { student: "student", ta: "teaching assista
 export function AppHeader({ current, hints = false }: AppHeaderProps) {
   const session = useSession();
   const here = (name: string) => (current === name ? ("page" as const) : undefined);
+  const instructor = session.status === "ready" && session.session?.role === "instructor";
   return (
     <header className="vv-header">
       <Link href="/" className="vv-brand" aria-label="VolumeVisual home">
@@ -30,6 +32,11 @@ export function AppHeader({ current, hints = false }: AppHeaderProps) {
         <Link href="/about" aria-current={here("about")}>
           About
         </Link>
+        {instructor && (
+          <Link href={authoringPath()} aria-current={current.startsWith("authoring") ? "page" : undefined}>
+            Author quizzes
+          </Link>
+        )}
       </nav>
       {hints && <InputHints />}
       <span className="vv-header__session">

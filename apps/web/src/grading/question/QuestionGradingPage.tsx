@@ -14,7 +14,7 @@ import {
 import { useCallback, useEffect, useLayoutEffect, useRef, useState } from "react";
 import { navigate, useLocation } from "../../router/router.tsx";
 import { GradedImagesView } from "../../quiz/results/GradedImagesView.tsx";
-import { Markdown } from "../../quiz/text/Markdown.tsx";
+import { QuizText } from "../../quiz/text/QuizText.tsx";
 import { AnswerRevisionSlider } from "../revisions/index.ts";
 import { acceptAnswer, fetchAnswer, fetchQueue, scoreAnswer, scoreGroup } from "./grading-api.ts";
 import { gradingKey, shortcutList } from "./grading-keys.ts";
@@ -95,7 +95,7 @@ function AnswerBody({ answer }: { answer: GradingAnswer }) {
       <ul className="vv-review__options">
         {options.map((o) => (
           <li key={o.id}>
-            <span aria-hidden="true">{chosen.includes(o.id) ? "☑" : "☐"}</span> {o.text}
+            <span aria-hidden="true">{chosen.includes(o.id) ? "☑" : "☐"}</span> <QuizText source={o.text} inline />
           </li>
         ))}
       </ul>
@@ -388,9 +388,14 @@ export default function QuestionGradingPage({ placementId, questionId }: { place
                   </button>
                 </nav>
               </header>
+              {shownAnswer.variantId !== null && (
+                <p className="vv-grade-answer__variant" data-variant={shownAnswer.variantId}>
+                  Variant <strong>{shownAnswer.variantId}</strong>: this student&rsquo;s prompt, reference and rubric.
+                </p>
+              )}
               <details>
                 <summary>The question</summary>
-                <Markdown source={shownAnswer.question.prompt} className="vv-prose" />
+                <QuizText source={shownAnswer.question.prompt} className="vv-prose" />
               </details>
               <AnswerBody answer={shownAnswer} />
               {shownAnswer.question.kind === "text" && (

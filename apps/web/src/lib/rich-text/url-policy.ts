@@ -3,7 +3,13 @@
 // uploads (one file name under the base the caller gives) and https, never data:, javascript: or a path that climbs
 // out of the course's folder.
 
-/** The folder of a course's uploaded images, for example `/api/courses/42/images/`. */
+/**
+ * The folder of a course's uploaded images, which the API serves to members of that course only
+ * (apps/api/src/routes/course-images.ts; CourseImage.url is `<this><sha256>.<ext>`).
+ */
+export const courseImageBase = (courseId: string) => `/api/course-images/${courseId}/`;
+
+/** A folder under /api/ that may hold a course's images, for example `/api/course-images/<courseId>/`. */
 const IMAGE_BASE = /^\/api\/(?:[A-Za-z0-9_-]+\/)+$/;
 /** One file name in that folder: no slash, no percent escape, no `..`. */
 const IMAGE_NAME = /^[A-Za-z0-9_-][A-Za-z0-9._-]{0,199}$/;

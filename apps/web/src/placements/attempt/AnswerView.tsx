@@ -12,6 +12,7 @@ import {
 import { renderImageUrl } from "@volumevisual/renderer/core";
 import { referenceImageUrl } from "../../quiz/api/quiz-api.ts";
 import { GradedImagesView } from "../../quiz/results/GradedImagesView.tsx";
+import { QuizText } from "../../quiz/text/QuizText.tsx";
 
 function ServerRendering(props: { attemptId: string; question: ParameterTask; params: RenderParams }) {
   const q = props.question;
@@ -71,7 +72,7 @@ export function AnswerView(props: {
         <ul className="vv-review__options">
           {question.options.map((o) => (
             <li key={o.id} data-correct={correct.includes(o.id)}>
-              <span aria-hidden="true">{chosen.includes(o.id) ? "☑" : "☐"}</span> {o.text}
+              <span aria-hidden="true">{chosen.includes(o.id) ? "☑" : "☐"}</span> <QuizText source={o.text} inline />
               <span className="vv-review__mark">
                 {[chosen.includes(o.id) ? "chosen" : null, correct.includes(o.id) ? "correct" : null]
                   .filter(Boolean)

@@ -1,7 +1,7 @@
 // One question of an attempt as staff grade it: the score so far, the question, the answer (the grader's images
 // for a parameter task), what the grader says about it, the notes for graders, the score form and its history.
 import type { AnswerValue, Question, QuestionScore } from "@volumevisual/quiz-schema";
-import { Markdown } from "../../quiz/text/Markdown.tsx";
+import { QuizText } from "../../quiz/text/QuizText.tsx";
 import { AnswerView } from "./AnswerView.tsx";
 import { graderState, scoreSummary } from "./grader-state.ts";
 import { GraderStatus } from "./GraderStatus.tsx";
@@ -16,6 +16,8 @@ export function QuestionGrader(props: {
   submitted: boolean;
   onSaved: (score: QuestionScore) => void;
   onRetried: () => void;
+  /** The variant of a parameter task this attempt got (StaffAttemptView.variants), if it has variants. */
+  variantId?: string | undefined;
 }) {
   const { question: q, score } = props;
   const state = graderState(score);
@@ -31,16 +33,21 @@ export function QuestionGrader(props: {
           {scoreSummary(score)}
         </span>
       </header>
+      {props.variantId !== undefined && (
+        <p className="vv-admin__variant" data-variant={props.variantId}>
+          Variant <strong>{props.variantId}</strong>: this student&rsquo;s prompt, reference and rubric.
+        </p>
+      )}
       <details>
         <summary>The question</summary>
-        <Markdown source={q.prompt} className="vv-prose" />
+        <QuizText source={q.prompt} className="vv-prose" />
       </details>
       {state && <GraderStatus state={state} onRetried={props.onRetried} />}
       <AnswerView attemptId={props.attemptId} question={q} value={props.answer} images={score?.images ?? null} />
       {q.kind === "text" && q.graderNotes && (
         <details className="vv-admin__notes">
           <summary>Notes for graders</summary>
-          <Markdown source={q.graderNotes} className="vv-prose" />
+          <QuizText source={q.graderNotes} className="vv-prose" />
         </details>
       )}
       <ScoreForm

@@ -6,6 +6,7 @@ import type { ParameterTask, Question, QuestionScore } from "@volumevisual/quiz-
 import { type FormEvent, useState } from "react";
 import { putScore } from "../../quiz/api/quiz-api.ts";
 import { draftOf, inputOf, type CriterionDraft, type ScoreDraft } from "./score-draft.ts";
+import { QuizText } from "../../quiz/text/QuizText.tsx";
 
 function CriteriaTable(props: {
   label: string;
@@ -40,7 +41,11 @@ function CriteriaTable(props: {
                     <span className="vv-criteria__pending">judged by a person: waiting for a score</span>
                   </>
                 )}
-                {c.kind === "manual" && <p className="vv-criteria__comment">Guidance: {c.guidance}</p>}
+                {c.kind === "manual" && (
+                  <div className="vv-criteria__comment">
+                    Guidance: <QuizText source={c.guidance} inline />
+                  </div>
+                )}
                 {s?.comment && !s.pending && (
                   <p className="vv-criteria__comment">
                     {props.score?.source === "grader" ? "The grader found: " : "Comment: "}

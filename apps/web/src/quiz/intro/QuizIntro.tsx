@@ -3,7 +3,7 @@
 // to the settings page instead.
 import type { Placement } from "@volumevisual/quiz-schema";
 import { Link } from "../../router/router.tsx";
-import { Markdown } from "../text/Markdown.tsx";
+import { QuizText } from "../text/QuizText.tsx";
 import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
 import { QuizNotices } from "../player/QuizNotices.tsx";
@@ -69,7 +69,7 @@ export function QuizIntro() {
     <main id="main" className="vv-page vv-quiz-page vv-quiz-intro">
       <h1>{placement.title}</h1>
       <QuizNotices />
-      {placement.quiz.description && <Markdown source={placement.quiz.description} className="vv-prose" />}
+      {placement.quiz.description && <QuizText source={placement.quiz.description} className="vv-prose" />}
       <QuizFacts placement={placement} />
       {staff ? (
         <p>

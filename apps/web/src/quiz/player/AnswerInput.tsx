@@ -12,6 +12,7 @@ import type {
 import { useId } from "react";
 import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
+import { QuizText } from "../text/QuizText.tsx";
 
 export function AnswerInput({ question }: { question: StudentQuestion }) {
   switch (question.kind) {
@@ -44,7 +45,7 @@ function SingleChoice({ question }: { question: StudentSingleChoice }) {
             checked={chosen === o.id}
             onChange={() => session.answer(question.id, { kind: "single-choice", optionId: o.id })}
           />
-          <span>{o.text}</span>
+          <QuizText source={o.text} className="vv-answer__option-text" inline />
         </label>
       ))}
       {chosen !== null && (
@@ -93,7 +94,7 @@ function MultipleChoice({ question }: { question: StudentMultipleChoice }) {
             checked={chosen.includes(o.id)}
             onChange={(e) => toggle(o.id, e.target.checked)}
           />
-          <span>{o.text}</span>
+          <QuizText source={o.text} className="vv-answer__option-text" inline />
         </label>
       ))}
     </fieldset>

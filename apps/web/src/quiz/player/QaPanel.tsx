@@ -3,7 +3,7 @@
 // keyboard focus on its heading, so a screen reader reads the new question.
 import type { StudentQuestion } from "@volumevisual/quiz-schema";
 import { useEffect, useId, useRef } from "react";
-import { Markdown } from "../text/Markdown.tsx";
+import { QuizText } from "../text/QuizText.tsx";
 import { isAnswered, questionLabel } from "../state/answered.ts";
 import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
@@ -41,7 +41,7 @@ export function QaPanel({ question }: { question: StudentQuestion }) {
         </span>
       </header>
       <div className="vv-qa__body">
-        <Markdown source={question.prompt} className="vv-qa__prompt vv-prose" />
+        <QuizText source={question.prompt} className="vv-qa__prompt vv-prose" />
         <QuestionImages question={question} attemptId={attemptId} />
         <AnswerInput question={question} />
         {question.kind === "parameter-task" && <GradedAspects aspects={question.gradedAspects} />}

@@ -6,6 +6,7 @@ import { renderImageUrl } from "@volumevisual/renderer/core";
 import { referenceImageUrl } from "../api/quiz-api.ts";
 import { useQuiz } from "../state/quiz-slice.ts";
 import { GradedImagesView } from "./GradedImagesView.tsx";
+import { QuizText } from "../text/QuizText.tsx";
 
 export function AnswerSummary({
   question,
@@ -39,7 +40,7 @@ export function AnswerSummary({
             const marks = [mine ? "your choice" : null, right ? "correct" : null].filter(Boolean).join(", ");
             return (
               <li key={o.id} data-chosen={mine} data-correct={right ?? undefined}>
-                <span aria-hidden="true">{mine ? "☑" : "☐"}</span> {o.text}
+                <span aria-hidden="true">{mine ? "☑" : "☐"}</span> <QuizText source={o.text} inline />
                 {marks && <span className="vv-review__mark"> ({marks})</span>}
               </li>
             );

@@ -19,7 +19,7 @@ import { questionLabel } from "../state/answered.ts";
 import { useQuiz } from "../state/quiz-slice.ts";
 import { useQuizSession } from "../state/session-context.tsx";
 import { AnswerSummary } from "./AnswerSummary.tsx";
-import { Markdown } from "../text/Markdown.tsx";
+import { QuizText } from "../text/QuizText.tsx";
 import { RegradeRequestPanel } from "./RegradeRequestPanel.tsx";
 import { useRegradeRequests, type RequestsState } from "./use-regrade-requests.ts";
 import { SurveyNotice } from "../../survey/SurveyNotice.tsx";
@@ -65,6 +65,34 @@ function Status({ attempt, releasePolicy }: { attempt: AttemptSummary; releasePo
   );
 }
 
+/** The author's feedback on each option the student chose (sent only with the answer key, quiz/results.ts). */
+function OptionFeedback({
+  question,
+  feedback,
+}: {
+  question: StudentQuestion;
+  feedback: NonNullable<QuestionResult["optionFeedback"]>;
+}) {
+  const options = question.kind === "single-choice" || question.kind === "multiple-choice" ? question.options : [];
+  return (
+    <div className="vv-review__option-feedback" data-option-feedback={question.id}>
+      <h3>{feedback.length === 1 ? "About your choice" : "About your choices"}</h3>
+      <dl>
+        {feedback.map((f) => (
+          <div key={f.optionId} data-option={f.optionId}>
+            <dt>
+              <QuizText source={options.find((o) => o.id === f.optionId)?.text ?? f.optionId} inline />
+            </dt>
+            <dd>
+              <QuizText source={f.feedback} className="vv-prose" />
+            </dd>
+          </div>
+        ))}
+      </dl>
+    </div>
+  );
+}
+
 function QuestionReview({
   attemptId,
   question,
@@ -93,7 +121,7 @@ function QuestionReview({
       </header>
       <details className="vv-review__prompt">
         <summary>The question</summary>
-        <Markdown source={question.prompt} className="vv-prose" />
+        <QuizText source={question.prompt} className="vv-prose" />
       </details>
       <AnswerSummary question={question} correct={result?.correctOptionIds ?? null} images={result?.images ?? null} />
       {result && (
@@ -128,14 +156,17 @@ function QuestionReview({
           {result.feedback && (
             <div className="vv-review__comment">
               <h3>Feedback</h3>
-              <Markdown source={result.feedback} className="vv-prose" />
+              <QuizText source={result.feedback} className="vv-prose" />
             </div>
           )}
           {result.explanation && (
             <div className="vv-review__explanation">
               <h3>Explanation</h3>
-              <Markdown source={result.explanation} className="vv-prose" />
+              <QuizText source={result.explanation} className="vv-prose" />
             </div>
+          )}
+          {result.optionFeedback && result.optionFeedback.length > 0 && (
+            <OptionFeedback question={question} feedback={result.optionFeedback} />
           )}
           {requests && (
             <RegradeRequestPanel

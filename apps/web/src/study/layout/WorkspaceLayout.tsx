@@ -16,11 +16,14 @@ export interface WorkspaceLayoutProps {
   controls: ReactNode;
   /** The control panel's accessible name. */
   controlsLabel?: string;
+  /** The page's main landmark (default); false where the workspace is one part of a page (the authoring editor). */
+  landmark?: boolean;
 }
 
 export function WorkspaceLayout(props: WorkspaceLayoutProps) {
+  const Root = (props.landmark ?? true) ? "main" : "div";
   return (
-    <main id="main" className="vv-workspace">
+    <Root {...((props.landmark ?? true) && { id: "main" })} className="vv-workspace">
       <div className="vv-workspace__main">
         {props.toolbar && <div className="vv-workspace__toolbar">{props.toolbar}</div>}
         {props.notices && <div className="vv-workspace__notices">{props.notices}</div>}
@@ -39,6 +42,6 @@ export function WorkspaceLayout(props: WorkspaceLayoutProps) {
       >
         {props.controls}
       </aside>
-    </main>
+    </Root>
   );
 }
