@@ -192,6 +192,7 @@ export {
 } from "./quiz/question.ts";
 export type { Quiz, QuizInput, QuizSettings } from "./quiz/quiz.ts";
 export { chosenVariantId, questionForAttempt, variantIndex } from "./quiz/variant.ts";
+export { parameterValue } from "./quiz/rubric-parameters.ts";
 export { QUIZ_SCHEMA_VERSION, QuizSchema, QuizSettingsSchema } from "./quiz/quiz.ts";
 export type {
   Box,

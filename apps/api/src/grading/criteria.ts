@@ -11,6 +11,7 @@ import type {
   ScreenDirection,
   VolumeAxis,
 } from "@volumevisual/quiz-schema";
+import { parameterValue } from "@volumevisual/quiz-schema";
 import { cameraDistanceInRadii, evaluateTransfer, rotateVector } from "@volumevisual/renderer/core";
 import { ciede2000, hexToLab, srgbToLab } from "./ciede2000.ts";
 import { colorName } from "./color-names.ts";
@@ -28,15 +29,8 @@ export interface CriterionCheck {
 /** What image criteria need from the renders: the similarity of the student's render to the reference, per mode. */
 export type ImageSimilarity = (mode: "dvr" | "ir") => number | undefined;
 
-export function parameterValue(p: RenderParams, name: RubricParameter): number {
-  const [group, field, part] = name.split(".") as [string, string | undefined, string | undefined];
-  if (group === "samplingRate") return p.samplingRate;
-  if (group === "isovalue") return p.isovalue;
-  if (group === "lighting") return p.lighting[field as "ambient" | "diffuse" | "specular" | "shininess" | "contrast"];
-  if (group === "view") return p.view[field as "translateX" | "translateY"];
-  const [min, max] = p.cutting[field as "x" | "y" | "z"];
-  return part === "min" ? min : part === "max" ? max : max - min;
-}
+/** Re-exported for the grader's other modules: the definition is shared with the rubric editor (quiz-schema). */
+export { parameterValue };
 
 /** The name of a parameter in the words of the control panel. */
 export function parameterName(name: RubricParameter): string {

@@ -6,8 +6,6 @@ import type {
   Box,
   Cutting,
   HexColor,
-  RenderParams,
-  RubricParameter,
   ScreenDirection,
   TransferFunction,
   View,
@@ -18,17 +16,6 @@ import { rgbToHex } from "../../lib/color/rgb.ts";
 
 /** Rounds to `digits` decimals, so a taken value reads as an author would type it. */
 export const roundTo = (x: number, digits = 3): number => Math.round(x * 10 ** digits) / 10 ** digits;
-
-/** The value a `parameter-range` criterion compares (`cutting.<axis>.width` is max - min). */
-export function parameterValue(p: RenderParams, name: RubricParameter): number {
-  const [group, field, part] = name.split(".") as [string, string | undefined, string | undefined];
-  if (group === "samplingRate") return p.samplingRate;
-  if (group === "isovalue") return p.isovalue;
-  if (group === "lighting") return p.lighting[field as "ambient" | "diffuse" | "specular" | "shininess" | "contrast"];
-  if (group === "view") return p.view[field as "translateX" | "translateY"];
-  const [min, max] = p.cutting[field as "x" | "y" | "z"];
-  return part === "min" ? min : part === "max" ? max : max - min;
-}
 
 /** [value - tolerance, value + tolerance], rounded; `floor` keeps the lower bound above a criterion's minimum. */
 export function rangeAround(value: number, tolerance: number, floor?: number): { min: number; max: number } {

@@ -1,9 +1,14 @@
 // parameter-range and view-range: a value with optional bounds, taken from the reference or the workspace as
 // "value ± tolerance".
-import { RubricParameterSchema, type RenderParams, type RubricParameter } from "@volumevisual/quiz-schema";
+import {
+  parameterValue,
+  RubricParameterSchema,
+  type RenderParams,
+  type RubricParameter,
+} from "@volumevisual/quiz-schema";
 import { useState } from "react";
 import { NumberEntry, Pickers, SelectEntry } from "../fields.tsx";
-import { parameterValue, rangeAround, roundTo, viewMeasure } from "../pickers.ts";
+import { rangeAround, roundTo, viewMeasure } from "../pickers.ts";
 import { type CriterionFormProps, withOptional } from "./form-props.ts";
 
 const PARAMETER_NAMES: Record<RubricParameter, string> = {
