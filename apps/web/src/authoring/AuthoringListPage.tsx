@@ -3,29 +3,20 @@
 // delete one; make a new one, import a quiz file, or duplicate a shipped quiz (quizzes/*.yaml) to edit it.
 import type { CourseQuizList, CourseQuizSummary } from "@volumevisual/quiz-schema";
 import { useCallback, useId, useState, type FormEvent } from "react";
-import { useSession } from "../lib/session/session.ts";
 import { useRemote } from "../lib/poll/use-remote.ts";
 import { Link, navigate } from "../router/router.tsx";
 import { authoringQuizPath, authoringVersionsPath } from "../router/routes.ts";
 import { createCourseQuiz, deleteCourseQuiz, listCourseQuizzes, renameCourseQuiz } from "./authoring-api.ts";
 import { ExportMenu } from "./exchange/ExportMenu.tsx";
 import { ImportQuizButton } from "./exchange/ImportQuizButton.tsx";
-import { OnlyInstructors } from "./OnlyInstructors.tsx";
+import { ForInstructors } from "./OnlyInstructors.tsx";
 import "./authoring.css";
 
 const message = (err: unknown) => (err instanceof Error ? err.message : String(err));
 const when = (iso: string) => new Date(iso).toLocaleString(undefined, { dateStyle: "medium", timeStyle: "short" });
 
 export default function AuthoringListPage() {
-  const session = useSession();
-  if (session.status === "loading")
-    return (
-      <main id="main" className="vv-page vv-author">
-        <p role="status">Loading…</p>
-      </main>
-    );
-  if (session.session?.role !== "instructor") return <OnlyInstructors signedIn={session.session !== null} />;
-  return <QuizList courseTitle={session.session.course.title} />;
+  return <ForInstructors>{(s) => <QuizList courseTitle={s.course.title} />}</ForInstructors>;
 }
 
 function QuizList({ courseTitle }: { courseTitle: string }) {

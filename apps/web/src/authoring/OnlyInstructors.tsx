@@ -1,5 +1,21 @@
-// What a student or TA (or a visitor) sees on the authoring pages: who may author, and the way in for them.
+// The authoring pages' gate: while the session loads, a status line; for a student, TA or visitor, who may author
+// and the way in for them; for an instructor, the page. The server refuses the routes to anyone else anyway.
+import type { SessionInfo } from "@volumevisual/quiz-schema";
+import type { ReactNode } from "react";
+import { useSession } from "../lib/session/session.ts";
 import { Link } from "../router/router.tsx";
+
+export function ForInstructors({ children }: { children: (session: SessionInfo) => ReactNode }) {
+  const session = useSession();
+  if (session.status === "loading")
+    return (
+      <main id="main" className="vv-page vv-author">
+        <p role="status">Loading…</p>
+      </main>
+    );
+  if (session.session?.role !== "instructor") return <OnlyInstructors signedIn={session.session !== null} />;
+  return children(session.session);
+}
 
 export function OnlyInstructors({ signedIn }: { signedIn: boolean }) {
   return (

@@ -4,7 +4,6 @@
 // published. Publish makes the draft a numbered version (publish/PublishDialog.tsx). Only instructors edit; the
 // server refuses everyone else too.
 import { useDeferredValue, useEffect, useMemo, useState } from "react";
-import { useSession } from "../lib/session/session.ts";
 import { Link, navigate } from "../router/router.tsx";
 import { authoringPath, authoringQuizPath, authoringVersionsPath } from "../router/routes.ts";
 import { fetchDraft, isStaleDraft, saveDraft } from "./authoring-api.ts";
@@ -17,7 +16,7 @@ import { QuestionEditor } from "./editor/QuestionEditor.tsx";
 import { QuestionList } from "./editor/QuestionList.tsx";
 import { QuizFields } from "./editor/QuizFields.tsx";
 import { SaveStatusView } from "./editor/SaveStatusView.tsx";
-import { OnlyInstructors } from "./OnlyInstructors.tsx";
+import { ForInstructors } from "./OnlyInstructors.tsx";
 import { QuestionPreview } from "./preview/QuestionPreview.tsx";
 import { PublishDialog } from "./publish/PublishDialog.tsx";
 import "./authoring.css";
@@ -31,15 +30,11 @@ function makeStore(quizId: string): DraftStore {
 }
 
 export default function QuizEditorPage({ quizId }: { quizId: string }) {
-  const session = useSession();
-  if (session.status === "loading")
-    return (
-      <main id="main" className="vv-page vv-author">
-        <p role="status">Loading…</p>
-      </main>
-    );
-  if (session.session?.role !== "instructor") return <OnlyInstructors signedIn={session.session !== null} />;
-  return <Editor quizId={quizId} imageBase={`/api/course-images/${session.session.course.id}/`} />;
+  return (
+    <ForInstructors>
+      {(s) => <Editor quizId={quizId} imageBase={`/api/course-images/${s.course.id}/`} />}
+    </ForInstructors>
+  );
 }
 
 function Editor({ quizId, imageBase }: { quizId: string; imageBase: string }) {
