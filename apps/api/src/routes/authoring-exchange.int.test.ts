@@ -67,12 +67,18 @@ describe("the question bank", () => {
     const res = await ivyB.call<QuestionBank>("GET", "/api/authoring/bank");
     expect(res.status).toBe(200);
     const sources = res.body.sources.map((s) => [s.course?.title ?? null, s.quizzes.map((q) => q.id)]);
-    expect(sources).toEqual([
+    expect(sources.slice(0, 2)).toEqual([
       [courseTitles.B, [quizB]],
       [courseTitles.A, [quizA]],
-      [null, ["volumevisual-paper"]],
     ]);
-    const paper = res.body.sources[2]!.quizzes[0]!;
+    // The shipped ones come last. Other test files of the run sync quiz files of their own into the shared database,
+    // so the shipped list holds the paper quiz and possibly theirs, never a course quiz.
+    expect(sources).toHaveLength(3);
+    const shipped = res.body.sources[2]!;
+    expect(shipped.course).toBeNull();
+    expect(shipped.quizzes.map((q) => q.id)).toContain("volumevisual-paper");
+    expect(shipped.quizzes.filter((q) => q.id.startsWith("c-"))).toEqual([]);
+    const paper = shipped.quizzes.find((q) => q.id === "volumevisual-paper")!;
     expect(paper.questions).toHaveLength(21);
     const { prompt, ...q2 } = paper.questions[1]!;
     expect(prompt.startsWith("Assume the resolution")).toBe(true);
