@@ -44,7 +44,8 @@ test("an instructor imports a quiz file, copies a question from the bank and exp
   await page.getByRole("button", { name: "Copy from the question bank…" }).click();
   const dialog = page.getByRole("dialog", { name: "Copy questions from the question bank" });
   await dialog.getByLabel("Course").selectOption({ label: "Shipped with VolumeVisual" });
-  await dialog.getByLabel("Quiz").selectOption({ label: "VolumeVisual quiz: direct volume rendering and isosurfaces" });
+  // By id: other suites sharing the database sync quizzes that copy the paper quiz's title.
+  await dialog.getByLabel("Quiz").selectOption("volumevisual-paper");
   await dialog.getByRole("button", { name: "Preview Q2", exact: true }).click();
   await expect(dialog.getByRole("region", { name: "Preview of Q2", exact: true })).toContainText(
     "How many samples at most",

@@ -21,10 +21,8 @@ test("dynamic registration, then an instructor deep links a quiz and launches it
 
   await page.goto(c.lms.launchUrl({ userId: c.teacher.id, courseId: c.course.id, deepLink: true, mode: "window" }));
   await expect(page.getByRole("heading", { name: "Add VolumeVisual to your course" })).toBeVisible();
-  await page
-    .getByRole("checkbox", { name: /VolumeVisual/i })
-    .first()
-    .check();
+  // By its value, not its title: other suites' quizzes in the same database may copy the paper quiz's title.
+  await page.locator('input[type="checkbox"][value="quiz:volumevisual-paper"]').check();
   await page.getByRole("button", { name: "Add to course" }).click();
   await expect(page.getByRole("heading", { name: "Added 1 item(s)" })).toBeVisible();
 

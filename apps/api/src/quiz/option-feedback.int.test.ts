@@ -48,6 +48,8 @@ beforeAll(async () => {
   const quiz = {
     ...structuredClone(paper.quiz),
     id: QUIZ_ID,
+    // Its own title: the e2e specs run on the same database and pick the paper quiz by its title.
+    title: "Option feedback",
     settings: { ...paper.quiz.settings, attemptsAllowed: 2, dueAt: null },
     questions: [choice, multiple],
   } as unknown as Quiz;
