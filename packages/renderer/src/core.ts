@@ -20,6 +20,7 @@ export {
 } from "./core/camera.ts";
 export type { Mat4, Quat, Vec3 } from "./core/mat4.ts";
 export { conjugateQuat, multiplyQuat, normalizeQuat, quatFromAxisAngle, rotateVector } from "./core/quat.ts";
+export { SCREEN_DIRECTION_VECTORS, VOLUME_AXIS_VECTORS, axisAngleDeg } from "./core/view-axes.ts";
 export type { Ray } from "./core/rays.ts";
 export { intersectBox, pixelRay } from "./core/rays.ts";
 
@@ -33,6 +34,7 @@ export { renderImageUrl } from "./core/render-url.ts";
 
 // What the shaders compute, in TypeScript.
 export { EARLY_TERMINATION_ALPHA, pixelJitter, raySegments, referenceStep, stepLength } from "./core/sampling.ts";
+export { opacityStatistic } from "./core/opacity-statistic.ts";
 export type { TransferTableOptions } from "./core/transfer-table.ts";
 export {
   TRANSFER_TABLE_SIZE,

@@ -12,11 +12,11 @@ import {
   type RubricCriterion,
   type RubricParameter,
 } from "@volumevisual/quiz-schema";
-import { cameraDistanceInRadii, evaluateTransfer, rotateVector } from "@volumevisual/renderer/core";
+import { axisAngleDeg, cameraDistanceInRadii, evaluateTransfer } from "@volumevisual/renderer/core";
 import type { Auth } from "../auth/session.ts";
 import type { Db } from "../db/client.ts";
 import { ciede2000, hexToLab, srgbToLab } from "../grading/ciede2000.ts";
-import { opacityStatistic, parameterValue, SCREEN, VOLUME_AXES } from "../grading/criteria.ts";
+import { opacityStatistic, parameterValue } from "../grading/criteria.ts";
 import { notFound } from "../http/errors.ts";
 import type { PlacementRow } from "../quiz/access.ts";
 import { storedAnswerValue } from "../quiz/answers-read.ts";
@@ -115,14 +115,11 @@ export function checkedValues(
             },
           ];
     case "view-direction": {
-      const d = rotateVector(p.view.rotation, VOLUME_AXES[c.volumeAxis]);
-      const s = SCREEN[c.screen];
-      const cos = Math.max(-1, Math.min(1, (d[0] * s[0] + d[1] * s[1] + d[2] * s[2]) / Math.hypot(...d)));
       return [
         {
           name: `${c.volumeAxis} axis from ${c.screen}`,
           expected: `at most ${num(c.maxAngleDeg)}°`,
-          submitted: `${Math.round((Math.acos(cos) * 180) / Math.PI)}°`,
+          submitted: `${Math.round(axisAngleDeg(p.view.rotation, c.volumeAxis, c.screen))}°`,
         },
       ];
     }

@@ -9,10 +9,14 @@ import type {
   RubricCriterion,
   RubricParameter,
   ScreenDirection,
-  VolumeAxis,
 } from "@volumevisual/quiz-schema";
 import { parameterValue } from "@volumevisual/quiz-schema";
-import { cameraDistanceInRadii, evaluateTransfer, rotateVector } from "@volumevisual/renderer/core";
+import {
+  axisAngleDeg,
+  cameraDistanceInRadii,
+  evaluateTransfer,
+  opacityStatistic as opacityOfTransfer,
+} from "@volumevisual/renderer/core";
 import { ciede2000, hexToLab, srgbToLab } from "./ciede2000.ts";
 import { colorName } from "./color-names.ts";
 
@@ -44,23 +48,6 @@ export function parameterName(name: RubricParameter): string {
   return `The ${part === "min" ? "lower" : "upper"} ${axis} cutting plane`;
 }
 
-export const VOLUME_AXES: Record<VolumeAxis, [number, number, number]> = {
-  "+x": [1, 0, 0],
-  "-x": [-1, 0, 0],
-  "+y": [0, 1, 0],
-  "-y": [0, -1, 0],
-  "+z": [0, 0, 1],
-  "-z": [0, 0, -1],
-};
-// Camera space as the renderer defines it: +x right, +y up, the viewer on +z looking down -z.
-export const SCREEN: Record<ScreenDirection, [number, number, number]> = {
-  right: [1, 0, 0],
-  left: [-1, 0, 0],
-  up: [0, 1, 0],
-  down: [0, -1, 0],
-  "toward-viewer": [0, 0, 1],
-  "away-from-viewer": [0, 0, -1],
-};
 const SCREEN_WORDS: Record<ScreenDirection, string> = {
   right: "right",
   left: "left",
@@ -97,19 +84,9 @@ export function tfColorAt(p: RenderParams, value: number): [number, number, numb
   return [r, g, b];
 }
 
-export function opacityStatistic(p: RenderParams, from: number, to: number, statistic: "max" | "min" | "mean"): number {
-  const at = (v: number) => evaluateTransfer(p.transferFunction, v)[3];
-  // Opacity is piecewise linear: its extremes lie at the range's ends or at nodes, and its mean is exact by
-  // trapezoids between those points.
-  const xs = [from, ...p.transferFunction.opacityNodes.map((n) => n.value).filter((v) => v > from && v < to), to];
-  const ys = xs.map(at);
-  if (statistic === "max") return Math.max(...ys);
-  if (statistic === "min") return Math.min(...ys);
-  if (to === from) return ys[0] ?? 0;
-  let area = 0;
-  for (let i = 1; i < xs.length; i++) area += ((ys[i - 1]! + ys[i]!) / 2) * (xs[i]! - xs[i - 1]!);
-  return area / (to - from);
-}
+/** The statistic over the params' transfer function (renderer core `opacityStatistic`, shared with the editor). */
+export const opacityStatistic = (p: RenderParams, from: number, to: number, statistic: "max" | "min" | "mean") =>
+  opacityOfTransfer(p.transferFunction, from, to, statistic);
 
 const STATISTIC_WORDS = { max: "highest", min: "lowest", mean: "average" } as const;
 
@@ -180,10 +157,7 @@ export function checkCriterion(c: RubricCriterion, p: RenderParams, similarity?:
       );
     }
     case "view-direction": {
-      const d = rotateVector(p.view.rotation, VOLUME_AXES[c.volumeAxis]);
-      const s = SCREEN[c.screen];
-      const cos = Math.max(-1, Math.min(1, (d[0] * s[0] + d[1] * s[1] + d[2] * s[2]) / Math.hypot(...d)));
-      const angle = (Math.acos(cos) * 180) / Math.PI;
+      const angle = axisAngleDeg(p.view.rotation, c.volumeAxis, c.screen);
       return all(
         angle <= c.maxAngleDeg,
         `The volume's ${c.volumeAxis} axis is ${Math.round(angle)}° away from pointing ${SCREEN_WORDS[c.screen]} on the screen; full points need ${c.maxAngleDeg}° or less.`,

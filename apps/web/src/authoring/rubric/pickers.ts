@@ -11,7 +11,14 @@ import type {
   View,
   VolumeAxis,
 } from "@volumevisual/quiz-schema";
-import { cameraDistanceInRadii, evaluateTransfer, rotateVector } from "@volumevisual/renderer/core";
+import {
+  SCREEN_DIRECTION_VECTORS,
+  VOLUME_AXIS_VECTORS,
+  axisAngleDeg,
+  cameraDistanceInRadii,
+  evaluateTransfer,
+  opacityStatistic,
+} from "@volumevisual/renderer/core";
 import { rgbToHex } from "../../lib/color/rgb.ts";
 
 /** Rounds to `digits` decimals, so a taken value reads as an author would type it. */
@@ -50,48 +57,15 @@ export function tfColorAt(tf: TransferFunction, value: number): HexColor {
   return rgbToHex({ r, g, b });
 }
 
-/** The opacity statistic a `tf-opacity` criterion checks, over [from, to] (exact for piecewise linear opacity). */
-export function opacityStatistic(tf: TransferFunction, from: number, to: number, statistic: "max" | "min" | "mean") {
-  const at = (v: number) => evaluateTransfer(tf, v)[3];
-  const xs = [from, ...tf.opacityNodes.map((n) => n.value).filter((v) => v > from && v < to), to];
-  const ys = xs.map(at);
-  if (statistic === "max") return Math.max(...ys);
-  if (statistic === "min") return Math.min(...ys);
-  if (to === from) return ys[0] ?? 0;
-  let area = 0;
-  for (let i = 1; i < xs.length; i++) area += ((ys[i - 1]! + ys[i]!) / 2) * (xs[i]! - xs[i - 1]!);
-  return area / (to - from);
-}
+/** The opacity statistic a `tf-opacity` criterion checks, over [from, to] (renderer core, as the grader measures). */
+export { opacityStatistic };
 
 /** What a `view-range` criterion measures: the view's scale, or the camera's distance in bounding-sphere radii. */
 export const viewMeasure = (view: View, measure: "scale" | "distance"): number =>
   measure === "scale" ? view.scale : cameraDistanceInRadii(view);
 
-const VOLUME_AXES: Record<VolumeAxis, [number, number, number]> = {
-  "+x": [1, 0, 0],
-  "-x": [-1, 0, 0],
-  "+y": [0, 1, 0],
-  "-y": [0, -1, 0],
-  "+z": [0, 0, 1],
-  "-z": [0, 0, -1],
-};
-// Camera space as the renderer defines it: +x right, +y up, the viewer on +z looking down -z.
-const SCREEN: Record<ScreenDirection, [number, number, number]> = {
-  right: [1, 0, 0],
-  left: [-1, 0, 0],
-  up: [0, 1, 0],
-  down: [0, -1, 0],
-  "toward-viewer": [0, 0, 1],
-  "away-from-viewer": [0, 0, -1],
-};
-
 /** Degrees between the rotated volume axis and the screen direction, as the grader measures a view-direction. */
-export function axisAngle(rotation: View["rotation"], axis: VolumeAxis, screen: ScreenDirection): number {
-  const d = rotateVector(rotation, VOLUME_AXES[axis]);
-  const s = SCREEN[screen];
-  const cos = Math.max(-1, Math.min(1, (d[0] * s[0] + d[1] * s[1] + d[2] * s[2]) / Math.hypot(...d)));
-  return (Math.acos(cos) * 180) / Math.PI;
-}
+export const axisAngle = axisAngleDeg;
 
 /** The volume axis that points most nearly in `screen` after the view's rotation, and how far off it is. */
 export function axisPointing(
@@ -99,7 +73,7 @@ export function axisPointing(
   screen: ScreenDirection,
 ): { volumeAxis: VolumeAxis; angleDeg: number } {
   let best: { volumeAxis: VolumeAxis; angleDeg: number } = { volumeAxis: "+x", angleDeg: Infinity };
-  for (const axis of Object.keys(VOLUME_AXES) as VolumeAxis[]) {
+  for (const axis of Object.keys(VOLUME_AXIS_VECTORS) as VolumeAxis[]) {
     const angleDeg = axisAngle(rotation, axis, screen);
     if (angleDeg < best.angleDeg - 1e-9) best = { volumeAxis: axis, angleDeg };
   }
@@ -109,7 +83,7 @@ export function axisPointing(
 /** The screen direction a volume axis points most nearly in after the view's rotation, and how far off it is. */
 export function screenOf(rotation: View["rotation"], axis: VolumeAxis): { screen: ScreenDirection; angleDeg: number } {
   let best: { screen: ScreenDirection; angleDeg: number } = { screen: "up", angleDeg: Infinity };
-  for (const screen of Object.keys(SCREEN) as ScreenDirection[]) {
+  for (const screen of Object.keys(SCREEN_DIRECTION_VECTORS) as ScreenDirection[]) {
     const angleDeg = axisAngle(rotation, axis, screen);
     if (angleDeg < best.angleDeg - 1e-9) best = { screen, angleDeg };
   }
