@@ -49,3 +49,12 @@ export function markdownToInlineXhtml(source: string, baseUrl: string): string {
   const { text, math } = protectMath(xmlChars(source));
   return restore(md.renderInline(text), math, baseUrl);
 }
+
+/**
+ * The XHTML of `markdownToXhtml` within QTI 2.1's XHTML subset, which has no `title` on links and images and no
+ * `start` on ordered lists (qti-v2p1-items.xsd): the titles go (an image keeps its alt text), and a list that
+ * starts at another number starts at 1, the one thing QTI cannot say.
+ */
+export function qtiXhtml(html: string): string {
+  return html.replace(/<(a|img)\b([^>]*?) title="[^"]*"/g, "<$1$2").replace(/<ol start="\d+">/g, "<ol>");
+}

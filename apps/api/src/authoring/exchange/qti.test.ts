@@ -10,6 +10,21 @@ import { everyKindQuiz, IMAGE_LINK, paperQuiz } from "./testing/every-kind-quiz.
 import { child, children, names, parseXml, xmllint, type El } from "./testing/xml.ts";
 
 const BASE = "https://vv.example";
+// Our schemas of what the export writes (their headers say how they were made and why they are ours).
+const ITEM_XSD = "qti-v2p1-items.xsd";
+const MANIFEST_XSD = "qti-v2p1-manifest.xsd";
+const MARKDOWN_CORPUS = [
+  "# Heading\n\n## Sub *heading*",
+  'A paragraph with **bold**, *em*, `code`, a hard  \nbreak and a [link](https://vv.example/x "title").',
+  '![an image](https://vv.example/i.png "its title")',
+  "3. three\n4. four",
+  "- one\n- two\n  - nested",
+  "> quoted\n>\n> twice",
+  "```glsl\nvec4 c = texture(tf, v);\n```",
+  "| left | right |\n|:-----|------:|\n| a | $x^2$ |",
+  "---",
+  "$$\\int_0^1 f$$",
+].join("\n\n");
 const TEMPLATES = "http://www.imsglobal.org/question/qti_v2p1/rptemplates";
 
 // The standard templates' rules (QTI 2.1 rptemplates match_correct.xml and map_response.xml), to evaluate an item
@@ -98,6 +113,64 @@ describe("QTI 2.1 export", () => {
   ])("writes well-formed XML in every file of %s (libxml2)", async (_, make) => {
     const { files } = qtiPackage(make(), BASE);
     for (const [path, xml] of Object.entries(files)) expect(await xmllint(xml), path).toEqual([]);
+  });
+
+  it.each([
+    ["the paper quiz", paperQuiz],
+    ["the every-kind quiz", everyKindQuiz],
+  ])("validates every item and the manifest of %s against our QTI 2.1 schemas (libxml2)", async (_, make) => {
+    const { files } = qtiPackage(make(), BASE);
+    for (const [path, xml] of Object.entries(files))
+      expect(await xmllint(xml, path === "imsmanifest.xml" ? MANIFEST_XSD : ITEM_XSD), path).toEqual([]);
+  });
+
+  it("validates an item whose texts use every Markdown construct: lists, tables, code, quotes, links and images with titles", async () => {
+    const quiz = everyKindQuiz();
+    const single = quiz.questions[0] as SingleChoiceQuestion;
+    single.prompt = MARKDOWN_CORPUS;
+    single.explanation = MARKDOWN_CORPUS;
+    single.options[0]!.feedback = MARKDOWN_CORPUS;
+    single.options[1]!.text =
+      'A [link](https://vv.example/a "its title") and ![icon](https://vv.example/i.png "t") `code`';
+    const xml = qtiPackage(quiz, BASE).files["items/single.xml"]!;
+    expect(await xmllint(xml, ITEM_XSD)).toEqual([]);
+    expect(xml).toContain("<ol>\n<li>three</li>");
+    expect(xml).toContain('<img src="https://vv.example/i.png" alt="an image" />');
+    expect(xml).not.toMatch(/<(a|img)\b[^>]* title=/);
+  });
+
+  it.each([
+    ["an interaction without its shuffle attribute", (xml: string) => xml.replace(' shuffle="false"', "")],
+    [
+      "a choice outside its interaction",
+      (xml: string) =>
+        xml.replace("</choiceInteraction>", '</choiceInteraction><simpleChoice identifier="z">z</simpleChoice>'),
+    ],
+    [
+      "declarations after the body",
+      (xml: string) =>
+        xml.replace(/(<responseDeclaration[\s\S]*?<\/responseDeclaration>)([\s\S]*?<\/itemBody>)/, "$2$1"),
+    ],
+    ["an unknown cardinality", (xml: string) => xml.replace('cardinality="single"', 'cardinality="one"')],
+    [
+      "a link with a title",
+      (xml: string) => xml.replace("<strong>right</strong>", '<a href="https://x.example" title="t">right</a>'),
+    ],
+    ["an ordered list with a start", (xml: string) => xml.replace("<div><p>", '<div><ol start="3"><li>x</li></ol><p>')],
+    ["two choices with one identifier", (xml: string) => xml.replace('identifier="b"', 'identifier="a"')],
+  ])("refuses an item with %s (negative control)", async (_, spoil) => {
+    const xml = qtiPackage(everyKindQuiz(), BASE).files["items/single.xml"]!;
+    const spoilt = spoil(xml);
+    expect(spoilt).not.toBe(xml);
+    expect((await xmllint(spoilt, ITEM_XSD)).length).toBeGreaterThan(0);
+  });
+
+  it("refuses a manifest resource of another type (negative control)", async () => {
+    const manifest = qtiPackage(everyKindQuiz(), BASE).files["imsmanifest.xml"]!;
+    expect(await xmllint(manifest, MANIFEST_XSD)).toEqual([]);
+    expect((await xmllint(manifest.replace("imsqti_item_xmlv2p1", "imsqti_item_xmlv2p0"), MANIFEST_XSD)).length).toBe(
+      1,
+    );
   });
 
   it("lists one item resource per choice and text question, and names the parameter tasks left out", () => {

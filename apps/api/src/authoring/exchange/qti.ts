@@ -21,7 +21,7 @@ import type {
   TextQuestion,
 } from "@volumevisual/quiz-schema";
 import { strToU8, zipSync } from "fflate";
-import { markdownToInlineXhtml, markdownToXhtml } from "./markdown-xhtml.ts";
+import { markdownToInlineXhtml, markdownToXhtml as blockXhtml, qtiXhtml } from "./markdown-xhtml.ts";
 import { xmlEscape as x } from "./xml-text.ts";
 
 const QTI_NS = "http://www.imsglobal.org/xsd/imsqti_v2p1";
@@ -33,6 +33,9 @@ const LOM_XSD = "http://www.imsglobal.org/xsd/imsmd_loose_v1p3p2.xsd";
 const XSI = "http://www.w3.org/2001/XMLSchema-instance";
 const TEMPLATES = "http://www.imsglobal.org/question/qti_v2p1/rptemplates";
 const EXPLANATION = "EXPLANATION";
+
+const markdownToXhtml = (source: string, baseUrl: string) => qtiXhtml(blockXhtml(source, baseUrl));
+const inlineXhtml = (source: string, baseUrl: string) => qtiXhtml(markdownToInlineXhtml(source, baseUrl));
 
 /** Our slugs may start with a digit, which a QTI identifier (an XML NCName) may not. */
 export const qtiIdentifier = (id: string) => (/^[A-Za-z_]/.test(id) ? id : `_${id}`);
@@ -132,10 +135,7 @@ export function qtiItem(q: Exported, baseUrl: string, shuffleDefault: boolean): 
   } else {
     const shuffle = q.shuffleOptions ?? shuffleDefault;
     const choices = q.options
-      .map(
-        (o) =>
-          `<simpleChoice identifier="${x(qtiIdentifier(o.id))}">${markdownToInlineXhtml(o.text, baseUrl)}</simpleChoice>`,
-      )
+      .map((o) => `<simpleChoice identifier="${x(qtiIdentifier(o.id))}">${inlineXhtml(o.text, baseUrl)}</simpleChoice>`)
       .join("");
     interaction = `<choiceInteraction responseIdentifier="RESPONSE" shuffle="${shuffle}" maxChoices="${q.kind === "single-choice" ? 1 : 0}">${choices}</choiceInteraction>`;
   }
