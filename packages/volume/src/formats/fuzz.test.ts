@@ -1,9 +1,14 @@
 // Fuzzing every importer: mutated headers, flipped bytes and truncated bodies must end in a Volume or a typed
-// VolumeError, quickly; never another exception, a hang or an oversized allocation.
+// VolumeError, quickly; never another exception, a hang or an oversized allocation. DICOM slices and the
+// file-group entry point (zips, header + data pairs) go through openVolumeFiles.
+import { zipSync } from "fflate";
 import { describe, expect, it } from "vitest";
 import { VolumeError } from "../errors.ts";
+import { openVolumeFiles } from "../files/open-files.ts";
+import type { NamedBytes } from "../files/named-bytes.ts";
+import { writeDicomSeries, writeDicomSlice } from "../testing/dicom-writer.ts";
 import { legacyVtkFile, metaImageFile, niftiFile, nrrdFile, sampleVolume, vtiFile } from "../testing/fixtures.ts";
-import { voxelCount } from "../volume.ts";
+import { voxelCount, type Volume } from "../volume.ts";
 import { importVolume } from "./import.ts";
 import type { ImportOptions } from "./options.ts";
 
@@ -54,19 +59,24 @@ function flipBytes(bytes: Uint8Array, within: number, random: () => number): Uin
 }
 
 const outcomes = new Map<string, number>();
+const outcomesByFile = new Map<string, Set<string>>();
 
-async function expectTypedOutcome(bytes: Uint8Array, name: string, options: ImportOptions) {
+/** Reads the (mutated) bytes as a volume, or as the answer of openVolumeFiles for a file group. */
+type Reader = (bytes: Uint8Array) => Promise<Volume | null>;
+
+async function expectTypedOutcome(bytes: Uint8Array, name: string, options: ImportOptions, read?: Reader) {
   const started = performance.now();
   let outcome = "volume";
   try {
-    const volume = await importVolume(bytes, name, { maxBytes: 1 << 20, ...options });
-    expect(volume.data.length).toBe(voxelCount(volume.dims));
+    const volume = read ? await read(bytes) : await importVolume(bytes, name, { maxBytes: 1 << 20, ...options });
+    if (volume) expect(volume.data.length).toBe(voxelCount(volume.dims));
   } catch (err) {
     if (!(err instanceof VolumeError)) throw new Error(`${name}: not a VolumeError: ${String(err)}`, { cause: err });
     expect(err.message.length).toBeGreaterThan(10);
     outcome = err.code;
   }
   outcomes.set(outcome, (outcomes.get(outcome) ?? 0) + 1);
+  outcomesByFile.set(name, (outcomesByFile.get(name) ?? new Set()).add(outcome));
   expect(performance.now() - started).toBeLessThan(2000);
 }
 
@@ -76,6 +86,15 @@ interface Case {
   headerLength: number;
   text: boolean;
   options?: ImportOptions;
+  read?: Reader;
+}
+
+/** openVolumeFiles over `others` plus the mutated file; a raw-layout question counts as an outcome too. */
+function group(name: string, others: NamedBytes[]): Reader {
+  return async (bytes) => {
+    const r = await openVolumeFiles([...others, { name, bytes }], { maxBytes: 1 << 20 });
+    return r.kind === "volume" ? r.volume : null;
+  };
 }
 
 async function cases(): Promise<Case[]> {
@@ -125,6 +144,53 @@ async function cases(): Promise<Case[]> {
       text: true,
     });
   }
+  // DICOM: one slice of a series mutated (its header is the first ~600 bytes), the other slices intact.
+  const slices = writeDicomSeries({
+    dims: [6, 5, 4],
+    pixels: new Int16Array(v.data as Int16Array),
+    slope: 2,
+    intercept: -5,
+  });
+  const target = slices[1] as NamedBytes;
+  const rest = slices.filter((f) => f !== target);
+  out.push({
+    name: target.name,
+    file: target.bytes,
+    headerLength: target.bytes.length - 60,
+    text: false,
+    read: group(target.name, rest),
+  });
+  // The same through the RLE decoder: mutated segment offsets and PackBits codes.
+  const rleSlices = [0, 1].map((z) => ({
+    name: `rle${z}.dcm`,
+    bytes: writeDicomSlice({
+      rows: 5,
+      columns: 6,
+      pixels: new Int16Array((v.data as Int16Array).subarray(30 * z, 30 * z + 30)),
+      position: [0, 0, z],
+      orientation: [1, 0, 0, 0, 1, 0],
+      transferSyntax: "1.2.840.10008.1.2.5",
+    }),
+  }));
+  const rle = rleSlices[1] as NamedBytes;
+  out.push({
+    name: rle.name,
+    file: rle.bytes,
+    headerLength: rle.bytes.length,
+    text: false,
+    read: group(rle.name, [rleSlices[0] as NamedBytes]),
+  });
+  // File groups: a zipped series (the zip mutated), and a detached NRRD header beside its data.
+  const zip = zipSync(Object.fromEntries(slices.map((f) => [`s/${f.name}`, f.bytes])));
+  out.push({ name: "series.zip", file: zip, headerLength: zip.length, text: false, read: group("series.zip", []) });
+  const pair = await nrrdFile(v, { encoding: "raw", detached: "d.raw" });
+  out.push({
+    name: "d.nhdr",
+    file: pair.header,
+    headerLength: pair.header.length,
+    text: true,
+    read: group("d.nhdr", [{ name: "d.raw", bytes: pair.data }]),
+  });
   return out;
 }
 
@@ -133,23 +199,29 @@ describe("importer fuzzing", () => {
     const random = rng(20260313);
     let rounds = 0;
     for (const c of await cases()) {
-      await expectTypedOutcome(c.file, c.name, c.options ?? {});
+      await expectTypedOutcome(c.file, c.name, c.options ?? {}, c.read);
       for (let i = 0; i < 60; i++) {
         const mutated =
           c.text && random() < 0.6
             ? mutateText(c.file, c.headerLength, random)
             : flipBytes(c.file, c.headerLength, random);
-        await expectTypedOutcome(mutated, c.name, c.options ?? {});
+        await expectTypedOutcome(mutated, c.name, c.options ?? {}, c.read);
         const cut = Math.floor(random() * c.file.length);
-        await expectTypedOutcome(c.file.subarray(0, cut), c.name, c.options ?? {});
-        await expectTypedOutcome(flipBytes(c.file, c.file.length, random), c.name, c.options ?? {});
+        await expectTypedOutcome(c.file.subarray(0, cut), c.name, c.options ?? {}, c.read);
+        await expectTypedOutcome(flipBytes(c.file, c.file.length, random), c.name, c.options ?? {}, c.read);
         rounds += 3;
       }
     }
-    expect(rounds).toBeGreaterThan(2000);
+    expect(rounds).toBe(18 * 180);
     // The mutations reach the importers' checks, not only their first line.
     for (const code of ["volume", "bad_header", "truncated", "bad_compression"])
       expect(outcomes.get(code)).toBeGreaterThan(20);
+    // The DICOM and file-group cases are read whole when intact and refused in more than one way when broken.
+    for (const name of ["IM0002.dcm", "rle1.dcm", "series.zip", "d.nhdr"]) {
+      const seen = outcomesByFile.get(name) ?? new Set();
+      expect(seen.has("volume"), name).toBe(true);
+      expect(seen.size, `${name}: ${[...seen].join(", ")}`).toBeGreaterThan(2);
+    }
   });
 
   it("reads a truncated body as `truncated`, not as a crash", async () => {

@@ -12,7 +12,7 @@ import {
   parseNumbers,
   readVoxels,
 } from "../io/bytes.ts";
-import { inflate } from "../io/compression.ts";
+import { checkInflatable, inflate } from "../io/compression.ts";
 import { findElements, type XmlElement } from "../io/xml-tags.ts";
 import { BYTES_PER_VOXEL, createVolume, type Vec3, type Volume, type VoxelType } from "../volume.ts";
 import type { ImportOptions } from "./options.ts";
@@ -95,8 +95,19 @@ async function payload(bytes: Uint8Array, at: number, need: number, what: string
       F,
       `the compressed header claims ${blocks} blocks, more than the data can hold`,
     );
+  // The block sizes must fit in the file and be able to inflate to `need` before `need` bytes are allocated.
+  let compressedTotal = 0;
+  for (let b = 0; b < blocks; b++) compressedTotal += word(bytes, at + (3 + b) * ctx.wordSize, ctx);
+  const dataStart = at + (3 + blocks) * ctx.wordSize;
+  if (dataStart + compressedTotal > bytes.length)
+    throw new VolumeError(
+      "truncated",
+      F,
+      `${what}: the ${blocks} compressed blocks take ${compressedTotal} bytes, the file holds ${bytes.length - dataStart}`,
+    );
+  checkInflatable(F, `${what}: the compressed data`, compressedTotal, need);
   const out = new Uint8Array(need);
-  let src = at + (3 + blocks) * ctx.wordSize;
+  let src = dataStart;
   let dst = 0;
   for (let b = 0; b < blocks; b++) {
     const csize = word(bytes, at + (3 + b) * ctx.wordSize, ctx);

@@ -112,6 +112,14 @@ export function parseAsciiVoxels(
   count: number,
   what: string,
 ): VoxelArray {
+  // Each value takes at least one character and a separator: refuse a short text before allocating for it.
+  if (text.length < 2 * count - 1) {
+    throw new VolumeError(
+      "truncated",
+      format,
+      `${what} need ${count} values, the file holds ${text.length} characters, too few for them`,
+    );
+  }
   const out = allocateVoxels(type, count);
   const re = /[^\s]+/g;
   let n = 0;

@@ -16,6 +16,23 @@ export interface InflateOptions {
   maxBytes: number;
 }
 
+/**
+ * Deflate cannot expand input by more than 1032:1 (RFC 1951: the longest match, 258 bytes, costs at least 2 bits),
+ * so a stream can never decompress to more than this; the zip reader (fflate) uses the same bound.
+ */
+export const MAX_DEFLATE_RATIO = 1032;
+
+/** Throws `truncated` when `compressedBytes` cannot possibly hold `expectedBytes`, before anything is allocated. */
+export function checkInflatable(format: string, what: string, compressedBytes: number, expectedBytes: number): void {
+  if (expectedBytes > compressedBytes * MAX_DEFLATE_RATIO + 1024) {
+    throw new VolumeError(
+      "truncated",
+      format,
+      `${what} is ${compressedBytes} compressed bytes, which cannot hold the ${expectedBytes} bytes the header promises`,
+    );
+  }
+}
+
 /** Decompresses a whole zlib ("deflate") or gzip stream. */
 export async function inflate(
   input: Uint8Array,
@@ -24,6 +41,7 @@ export async function inflate(
 ): Promise<Uint8Array> {
   const { format, what, expectedBytes, maxBytes } = options;
   const limit = expectedBytes ?? maxBytes;
+  if (expectedBytes !== undefined) checkInflatable(format, what, input.length, expectedBytes);
   const stream = new DecompressionStream(compression);
   const writer = stream.writable.getWriter();
   // Errors surface on the readable side; these promises only need to be settled.
