@@ -4,7 +4,7 @@ import { mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { resolve } from "node:path";
 import { gunzipSync } from "node:zlib";
-import { decodeMesh, inlineRunner } from "@volumevisual/volume";
+import { decodeCompressedMesh, inlineRunner } from "@volumevisual/volume";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { loadCatalogue, type Catalogue } from "../catalogue.ts";
 import { variableCacheDir } from "../paths.ts";
@@ -51,8 +51,11 @@ describe("catalogue build", () => {
     expect(map.representatives.length).toBeLessThanOrEqual(10);
     expect(blobs.representatives.map((r) => Number(r.isovalue.toPrecision(7)))).toEqual(map.representatives);
     for (const [k, r] of blobs.representatives.entries()) {
-      const mesh = decodeMesh(gunzipSync(await readFile(resolve(out, `meshes/${k}.vvm.gz`))));
+      const bytes = gunzipSync(await readFile(resolve(out, `meshes/${k}.vvm2.gz`)));
+      const mesh = await decodeCompressedMesh(bytes);
       expect(mesh.indices.length / 3).toBe(r.triangles);
+      expect(mesh.positions.length / 3).toBe(r.vertices);
+      expect(bytes.length).toBe(r.meshBytes);
       expect(mesh.isovalue).toBe(r.isovalue);
     }
     const png = await readFile(resolve(out, "similarity.png"));

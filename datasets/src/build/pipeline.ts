@@ -8,7 +8,7 @@ import { gzipSync } from "node:zlib";
 import type { DatasetEntry, DatasetVariable } from "@volumevisual/quiz-schema";
 import {
   computeSimilarityMap,
-  encodeMesh,
+  encodeCompressedMesh,
   gradientStatistics,
   histogram,
   marchingCubes,
@@ -146,13 +146,16 @@ export async function buildVariable(
       });
       const isovalue = map.isovalues[index] as number;
       const mesh = marchingCubes(volume, isovalue);
-      const name = `meshes/${k}.vvm.gz`;
-      await put(name, gzipSync(encodeMesh(mesh, isovalue), { level: 1 }), "application/vnd.volumevisual.mesh", true);
+      // VVM2 (meshoptimizer-compressed; volume mesh/compressed-mesh.ts) with gzip over it, served as it is stored.
+      const name = `meshes/${k}.vvm2.gz`;
+      const encoded = await encodeCompressedMesh(mesh, isovalue);
+      await put(name, gzipSync(encoded, { level: 9 }), "application/vnd.volumevisual.mesh", true);
       representatives.push({
         isovalue,
         rank: map.selectionOrder.indexOf(index) + 1,
-        vertices: mesh.positions.length / 3,
+        vertices: encoded.length > 0 ? new DataView(encoded.buffer).getUint32(4, true) : 0,
         triangles: mesh.indices.length / 3,
+        meshBytes: encoded.length,
         file: name,
       });
     }

@@ -6,7 +6,7 @@ import { createHash } from "node:crypto";
 import { z } from "zod";
 
 /** Bump when the outputs change for the same inputs; every cached build is then out of date. */
-export const PIPELINE_VERSION = 2;
+export const PIPELINE_VERSION = 3;
 
 export const BuildOptionsSchema = z.object({
   /** Isovalues sampled for the similarity map. */
@@ -32,6 +32,8 @@ export const RepresentativeSchema = z.object({
   rank: z.number().int().min(1),
   vertices: z.number().int().min(0),
   triangles: z.number().int().min(0),
+  /** The VVM2 mesh's size before the file's gzip (what a browser holds once the transfer is inflated). */
+  meshBytes: z.number().int().min(0),
   file: z.string(),
 });
 export type Representative = z.output<typeof RepresentativeSchema>;

@@ -12,7 +12,7 @@ import {
   DatasetViewSchema,
   RenderParamsSchema,
 } from "@volumevisual/quiz-schema";
-import { decodeMesh } from "@volumevisual/volume";
+import { decodeCompressedMesh } from "@volumevisual/volume";
 import { request } from "node:http";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
@@ -21,7 +21,10 @@ interface VariableView {
   id: string;
   fileName: string;
   urls: Record<"volume" | "renderParams" | "stats" | "similarity" | "similarityImage", string>;
-  build: { state: string; representatives?: { isovalue: number; triangles: number; url: string }[] };
+  build: {
+    state: string;
+    representatives?: { isovalue: number; triangles: number; vertices: number; meshBytes?: number; url: string }[];
+  };
 }
 interface DatasetView {
   id: string;
@@ -132,8 +135,14 @@ describe("GET /api/datasets", () => {
       const mesh = await server.fetch(reps[0]!.url);
       expect(mesh.status).toBe(200);
       expect(mesh.headers.get("content-type")).toBe("application/vnd.volumevisual.mesh");
-      const decoded = decodeMesh(new Uint8Array(await mesh.arrayBuffer()));
+      const body = new Uint8Array(await mesh.arrayBuffer());
+      const decoded = await decodeCompressedMesh(body);
       expect(decoded.indices.length / 3).toBe(reps[0]!.triangles);
+      expect(decoded.positions.length / 3).toBe(reps[0]!.vertices);
+      // The listing's meshBytes is the inflated size (a progress bar's total); bytes is what goes over the wire.
+      expect(body.length).toBe(reps[0]!.meshBytes);
+      expect(mesh.headers.get("content-encoding")).toBe("gzip");
+      expect(mesh.headers.get("etag")).toMatch(/^"[0-9a-f]{32}"$/);
 
       const png = await server.fetch(variable.urls.similarityImage);
       expect(png.headers.get("content-type")).toBe("image/png");
@@ -146,9 +155,9 @@ describe("GET /api/datasets", () => {
       // A client that cannot take gzip gets the same bytes inflated, under a different ETag.
       const plain = await getIdentity(new URL(reps[0]!.url, server.url).href);
       expect(plain.headers["content-encoding"]).toBeUndefined();
-      expect(decodeMesh(new Uint8Array(plain.body)).indices.length / 3).toBe(reps[0]!.triangles);
+      expect((await decodeCompressedMesh(new Uint8Array(plain.body))).indices.length / 3).toBe(reps[0]!.triangles);
       expect(plain.headers["etag"]).not.toBe(mesh.headers.get("etag"));
-      const stored = await readFile(resolve(dir, "data/datasets/blobs/value/meshes/0.vvm.gz"));
+      const stored = await readFile(resolve(dir, "data/datasets/blobs/value/meshes/0.vvm2.gz"));
       expect(gunzipSync(stored).equals(plain.body)).toBe(true);
     },
   );

@@ -12,8 +12,10 @@ import { lmsFrameAncestors, SELF_FRAME } from "../lti/frame-ancestors.ts";
 
 export const webDist = fileURLToPath(new URL("../../../web/dist/", import.meta.url));
 
+// 'wasm-unsafe-eval' lets the page compile WebAssembly (meshoptimizer's mesh decoder, apps/web study/data/
+// mesh-worker.ts) and nothing else: eval and inline scripts stay refused.
 export const WEB_APP_CSP =
-  "default-src 'self'; script-src 'self'; worker-src 'self'; style-src 'self'; img-src 'self' data: blob:; " +
+  "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; worker-src 'self'; style-src 'self'; img-src 'self' data: blob:; " +
   "font-src 'self' data:; connect-src 'self'; media-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self'";
 
 export function webAppRoutes(ctx: Pick<AppContext, "db" | "hasDb">): Router {

@@ -9,12 +9,17 @@ export function variableOf(dataset: DatasetView, variable?: string | null): Data
 
 /** The data sets the study component offers: the study set, medical first, each group by title. */
 export function studyDatasets(datasets: readonly DatasetView[]) {
-  const study = datasets.filter((d) => d.set === "study").sort((a, b) => a.title.localeCompare(b.title));
+  const study = datasets
+    .filter((d) => d.set === "study" && !d.courseVolume)
+    .sort((a, b) => a.title.localeCompare(b.title));
   return {
     medical: study.filter((d) => d.domain === "medical"),
     scientific: study.filter((d) => d.domain === "scientific"),
   };
 }
+
+/** The volumes an instructor shared to the session's course, as the listing orders them (newest first). */
+export const courseDatasets = (datasets: readonly DatasetView[]) => datasets.filter((d) => d.courseVolume);
 
 /** The first study data set (where /study without an id goes): the menu's first entry. */
 export function firstStudyDataset(datasets: readonly DatasetView[]): DatasetView | undefined {

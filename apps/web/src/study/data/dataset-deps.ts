@@ -15,8 +15,9 @@ import {
   type RenderParams,
 } from "@volumevisual/quiz-schema";
 import { createIsosurfaceExtractor, type IsoMesh, type IsosurfaceExtractor } from "@volumevisual/renderer";
-import { decodeMesh, importVolume, type Volume } from "@volumevisual/volume";
+import { importVolume, type Volume } from "@volumevisual/volume";
 import { type BuildWait, type ByteProgress, fetchBuilt, fetchBytes, fetchJson } from "./http.ts";
+import { createMeshClient, type MeshClient } from "./mesh-client.ts";
 
 export interface DatasetDeps {
   fetchCatalogue(signal?: AbortSignal): Promise<DatasetCatalogue>;
@@ -43,12 +44,10 @@ export interface DatasetDeps {
   dispose(): void;
 }
 
-/** A VVM1 mesh's size once inflated, roughly (for the progress bar; indices are delta-varints of 1-2 bytes). */
-export const decodedMeshBytes = (rep: DatasetRepresentative) => 64 + rep.vertices * 10 + rep.triangles * 4;
-
 export function httpDatasetDeps(): DatasetDeps {
   let extractor: IsosurfaceExtractor | null = null;
   let extractorVolume: Volume | null = null;
+  let meshClient: MeshClient | null = null;
   return {
     fetchCatalogue: async (signal) => DatasetCatalogueSchema.parse(await fetchJson("/api/datasets", signal)),
     fetchDataset: async (id, signal) =>
@@ -73,10 +72,8 @@ export function httpDatasetDeps(): DatasetDeps {
         onWait,
         ...(signal ? { signal } : {}),
       }),
-    fetchMesh: async (rep, onProgress, signal) =>
-      decodeMesh(
-        await fetchBytes(rep.url, { onProgress, expected: decodedMeshBytes(rep), ...(signal ? { signal } : {}) }),
-      ),
+    // Fetched and decoded in a worker (data/mesh-worker.ts): a large mesh never holds up the page.
+    fetchMesh: (rep, onProgress, signal) => (meshClient ??= createMeshClient()).fetchMesh(rep, onProgress, signal),
     extractMesh: async (volume, isovalue) => {
       extractor ??= createIsosurfaceExtractor();
       if (extractorVolume !== volume) {
@@ -90,6 +87,8 @@ export function httpDatasetDeps(): DatasetDeps {
       extractor?.dispose();
       extractor = null;
       extractorVolume = null;
+      meshClient?.dispose();
+      meshClient = null;
     },
   };
 }

@@ -36,10 +36,11 @@ export class MeshCache {
     }
   }
 
+  has(key: string): boolean {
+    return this.entries.has(key);
+  }
+
   get size(): number {
     return this.entries.size;
   }
 }
-
-/** Prebuilt meshes above this transfer size are made on the client instead (marching cubes takes < 1 s there). */
-export const PREBUILT_MESH_MAX_BYTES = 4 * 1024 * 1024;
