@@ -91,8 +91,9 @@ export async function computeSimilarityMap(volume: Volume, options: SimilarityMa
         .run({ kind: "fields", grid, isovalues: sampled.slice(start, start + count), bins: view })
         .then((result) => {
           const r = result as FieldsResult;
-          if (r.bins.buffer !== bins.buffer && !(r.bins.buffer instanceof SharedArrayBuffer))
-            bins.set(r.bins, start * cells);
+          // SharedArrayBuffer is not even defined in a browser page that is not cross-origin isolated.
+          const shared = typeof SharedArrayBuffer !== "undefined" && r.bins.buffer instanceof SharedArrayBuffer;
+          if (r.bins.buffer !== bins.buffer && !shared) bins.set(r.bins, start * cells);
           r.entropy.forEach((h, k) => (entropy[start + k] = h));
           progress("fields", ++done, Math.ceil(sampled.length / perChunk));
         }),

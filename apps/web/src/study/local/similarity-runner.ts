@@ -1,0 +1,59 @@
+// computeSimilarityMap's runner in a browser: a small pool of Web Workers (similarity-task.worker.ts) around
+// runSimilarityTask, started from the pipeline worker so none of it touches the page's thread. Buffers are shared
+// where the page is cross-origin isolated; otherwise a fields task gets a copy of only its own slice of the bins and
+// sends it back transferred. Falls back to running inline where workers cannot start workers.
+import { inlineRunner, type SimilarityResult, type SimilarityRunner, type SimilarityTask } from "@volumevisual/volume";
+
+export interface DisposableRunner extends SimilarityRunner {
+  dispose(): void;
+}
+
+export function browserSimilarityRunner(size?: number): DisposableRunner {
+  const cores = typeof navigator !== "undefined" ? navigator.hardwareConcurrency || 2 : 2;
+  const count = size ?? Math.max(1, Math.min(4, cores - 1));
+  if (typeof Worker === "undefined") return { ...inlineRunner, dispose: () => undefined };
+  const shared = typeof crossOriginIsolated !== "undefined" && crossOriginIsolated;
+  const workers = Array.from(
+    { length: count },
+    () => new Worker(new URL("./similarity-task.worker.ts", import.meta.url), { type: "module" }),
+  );
+  const idle = [...workers];
+  const queue: (() => void)[] = [];
+  const pending = new Map<number, { resolve: (r: SimilarityResult) => void; reject: (e: Error) => void }>();
+  let nextId = 0;
+  for (const w of workers) {
+    w.onmessage = (e: MessageEvent<{ id: number; result?: SimilarityResult; error?: string }>) => {
+      const p = pending.get(e.data.id);
+      pending.delete(e.data.id);
+      idle.push(w);
+      queue.shift()?.();
+      if (!p) return;
+      if (e.data.result) p.resolve(e.data.result);
+      else p.reject(new Error(`similarity map: ${e.data.error ?? "the task failed"}`));
+    };
+    w.onerror = (e) => {
+      for (const p of pending.values()) p.reject(new Error(`similarity map worker failed: ${e.message}`));
+      pending.clear();
+    };
+  }
+  const dispatch = (task: SimilarityTask) =>
+    new Promise<SimilarityResult>((resolve, reject) => {
+      const start = () => {
+        const w = idle.pop()!;
+        const id = ++nextId;
+        pending.set(id, { resolve, reject });
+        if (task.kind === "fields" && !shared) {
+          const bins = task.bins.slice();
+          w.postMessage({ id, task: { ...task, bins } }, [bins.buffer]);
+        } else w.postMessage({ id, task });
+      };
+      if (idle.length > 0) start();
+      else queue.push(start);
+    });
+  return {
+    concurrency: count,
+    allocate: (bytes) => (shared ? new Uint8Array(new SharedArrayBuffer(bytes)) : new Uint8Array(bytes)),
+    run: dispatch,
+    dispose: () => workers.forEach((w) => w.terminate()),
+  };
+}
