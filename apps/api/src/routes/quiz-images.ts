@@ -2,18 +2,17 @@
 //   GET /api/attempts/:attemptId/questions/:questionId/reference.png?size=512
 //   GET /api/attempts/:attemptId/questions/:questionId/figures/:figureId.png?size=512
 // For the attempt's student and the course's staff; the question comes from the attempt's own quiz version, so an
-// edited quiz never changes the images of a running attempt. Rendered once on the server from the parameters the
+// edited quiz never changes the images of a running attempt. Rendered on the server from the parameters the
 // student never receives, in the quiz pool (render/render-pools.ts: never behind anyone's /api/render), kept on disk
-// (quiz/images/image-store.ts) and answered with a content ETag (304 on a repeat).
-import { resolve } from "node:path";
+// (quiz/images/image-store.ts), mostly before anyone asks (quiz/images/quiz-image-service.ts renders a quiz's
+// images when it is installed or published), and answered with a content ETag (304 on a repeat).
+// `X-Quiz-Image-Cache` says whether the image was on disk (`hit`) or the request waited for its render (`miss`).
 import { FigureIdSchema, QuestionIdSchema } from "@volumevisual/quiz-schema";
 import type { RenderPool } from "@volumevisual/renderer/headless";
 import { Router, type Request, type Response } from "express";
 import { z } from "zod";
 import type { Auth } from "../auth/session.ts";
 import type { AppContext } from "../context.ts";
-import { catalogueRoot } from "../datasets/catalogue-root.ts";
-import { repoRoot } from "../db/migrations.ts";
 import { defineRoute } from "../http/api-route.ts";
 import { HttpError, notFound } from "../http/errors.ts";
 import { attemptFor } from "../quiz/access.ts";
@@ -25,9 +24,11 @@ import {
   type QuizImageName,
   type QuizImageSize,
 } from "../quiz/images/image-spec.ts";
-import { createQuizImageStore, type QuizImageStore } from "../quiz/images/image-store.ts";
+import type { QuizImageStore } from "../quiz/images/image-store.ts";
+import { quizImageStore } from "../quiz/images/quiz-image-service.ts";
 import { quizVersion } from "../quiz/quiz-store.ts";
-import { createQuizImagePool } from "../render/render-pools.ts";
+
+export { quizImageDir } from "../quiz/images/quiz-image-service.ts";
 
 const ALL = ["student", "ta", "instructor"] as const;
 const ImageParams = z.object({ attemptId: z.uuid(), questionId: QuestionIdSchema });
@@ -41,33 +42,9 @@ const ImageQuery = z.object({
     .default(DEFAULT_QUIZ_IMAGE_SIZE),
 });
 
-export function quizImageDir(ctx: AppContext): string {
-  return resolve(repoRoot, ctx.config.DATA_DIR, "quiz-images");
-}
-
 export function quizImageRoutes(ctx: AppContext, store?: QuizImageStore, given?: RenderPool): Router {
   const router = Router();
-  let pool = given ?? null;
-  const quizPool = () => {
-    if (!pool) {
-      const made = createQuizImagePool(catalogueRoot(ctx.config.DATASETS_ROOT));
-      ctx.onClose(() => made.close());
-      pool = made;
-    }
-    return pool;
-  };
-  const images =
-    store ??
-    createQuizImageStore({
-      dir: quizImageDir(ctx),
-      log: ctx.log,
-      render: (params, mode, size) => {
-        const source = params.dataset.variable
-          ? { datasetId: params.dataset.id, variable: params.dataset.variable }
-          : { datasetId: params.dataset.id };
-        return quizPool().render(params, source, mode, size);
-      },
-    });
+  const images = quizImageStore(ctx, { store, pool: given });
 
   async function answer(
     req: Request,
@@ -100,14 +77,15 @@ export function quizImageRoutes(ctx: AppContext, store?: QuizImageStore, given?:
       res.status(304).end();
       return { status: 200 as const, body: undefined };
     }
-    let png: Buffer;
+    let image: Awaited<ReturnType<QuizImageStore["get"]>>;
     try {
-      png = (await images.get(request)).png;
+      image = await images.get(request);
     } catch (err) {
       ctx.log.error({ err, question: p.questionId, image: name }, "a quiz image could not be rendered");
       throw new HttpError(500, "render_failed", "The image could not be rendered; the failure has been logged.");
     }
-    res.status(200).type("image/png").send(png);
+    res.setHeader("X-Quiz-Image-Cache", image.cache);
+    res.status(200).type("image/png").send(image.png);
     return { status: 200 as const, body: undefined };
   }
 

@@ -3,7 +3,7 @@ import { fileURLToPath } from "node:url";
 import type { ParameterTask, Question } from "@volumevisual/quiz-schema";
 import { describe, expect, it } from "vitest";
 import { parseQuizYaml } from "../load-yaml.ts";
-import { findQuestionImage, imageHash, questionImages } from "./image-spec.ts";
+import { everyQuizImage, findQuestionImage, imageHash, questionImages } from "./image-spec.ts";
 
 const file = fileURLToPath(new URL("../../../../../quizzes/volumevisual-paper.yaml", import.meta.url));
 const quiz = parseQuizYaml(readFileSync(file, "utf8"), file);
@@ -36,5 +36,30 @@ describe("questionImages", () => {
     expect(imageHash(first!, 128)).toBe(imageHash({ ...first!, params: structuredClone(first!.params) }, 128));
     const brighter = { ...first!, params: { ...first!.params, background: "#000000" } };
     expect(imageHash(brighter, 128)).not.toBe(imageHash(first!, 128));
+  });
+});
+
+describe("everyQuizImage", () => {
+  it("has each variant's reference and the figures once, so every attempt's images are rendered ahead", () => {
+    const q18 = byId("q18") as ParameterTask;
+    const darker = { ...q18.reference, background: "#101010" };
+    const withVariants: ParameterTask = {
+      ...q18,
+      figures: [{ id: "hint", mode: "dvr", params: q18.reference, caption: "A hint" }],
+      variants: [
+        { id: "a", label: "As written", reference: q18.reference },
+        { id: "b", label: "Darker", reference: darker },
+      ],
+    };
+    const images = everyQuizImage({ ...quiz, questions: [byId("q21"), withVariants] });
+    expect(images.map((i) => [i.questionId, i.spec.name, i.spec.params.background])).toEqual([
+      ["q21", "figure:first", byId("q21").figures[0]!.params.background],
+      ["q21", "figure:second", byId("q21").figures[1]!.params.background],
+      ["q18", "reference", q18.reference.background],
+      ["q18", "figure:hint", q18.reference.background],
+      ["q18", "reference", "#101010"],
+    ]);
+    // The whole paper quiz: its twelve images (routes/quiz-images.int.test.ts lists them).
+    expect(everyQuizImage(quiz)).toHaveLength(12);
   });
 });

@@ -2,15 +2,12 @@
 // from its hidden reference RenderParams, and each figure, rendered from the author's RenderParams. Students get the
 // images, never the parameters: the URL names the question and the image, and the server looks the parameters up.
 import { createHash } from "node:crypto";
-import type { Question, Quiz, RenderMode, RenderParams } from "@volumevisual/quiz-schema";
+import type { Question, Quiz, QuizImageSize, RenderMode, RenderParams } from "@volumevisual/quiz-schema";
+
+export { DEFAULT_QUIZ_IMAGE_SIZE, QUIZ_IMAGE_SIZES, type QuizImageSize } from "@volumevisual/quiz-schema";
 
 /** Bump when the same parameters should render differently (a renderer change that alters pixels). */
 export const QUIZ_IMAGE_REVISION = 1;
-
-/** Square sizes the endpoint renders; a short list keeps the disk cache bounded. */
-export const QUIZ_IMAGE_SIZES = [128, 256, 512, 768] as const;
-export type QuizImageSize = (typeof QUIZ_IMAGE_SIZES)[number];
-export const DEFAULT_QUIZ_IMAGE_SIZE: QuizImageSize = 512;
 
 /** `reference`, or `figure:<id>`. */
 export type QuizImageName = "reference" | `figure:${string}`;
@@ -35,8 +32,8 @@ export function findQuestionImage(question: Question, name: QuizImageName): Quiz
 }
 
 /**
- * The content address of one rendered image: everything that decides its pixels. The quiz version and question
- * are part of the file's path (so an image is found by what asked for it), the hash names its content.
+ * The content address of one rendered image: everything that decides its pixels, and nothing else, so an image is
+ * kept once however many quiz versions, questions or variants show it (quiz/images/image-store.ts).
  */
 export function imageHash(spec: QuizImageSpec, size: QuizImageSize): string {
   return createHash("sha256")
@@ -47,4 +44,22 @@ export function imageHash(spec: QuizImageSpec, size: QuizImageSize): string {
 /** Every image of a quiz, in question order: what a test renders, and what a cache warmer would. */
 export function quizImages(quiz: Quiz): { questionId: string; spec: QuizImageSpec }[] {
   return quiz.questions.flatMap((q) => questionImages(q).map((spec) => ({ questionId: q.id, spec })));
+}
+
+/**
+ * Every image any attempt of a quiz can be shown: each question's figures, and its reference image in each of its
+ * variants (an attempt's seed picks one, quiz-schema quiz/variant.ts). What is rendered ahead when a quiz is
+ * installed or published (quiz/images/prepare-images.ts), so no student waits for a first render.
+ */
+export function everyQuizImage(quiz: Quiz): { questionId: string; spec: QuizImageSpec }[] {
+  return quiz.questions.flatMap((q) => {
+    if (q.kind !== "parameter-task" || !q.variants || q.variants.length === 0)
+      return questionImages(q).map((spec) => ({ questionId: q.id, spec }));
+    return q.variants.flatMap((v, i) =>
+      questionImages({ ...q, variants: undefined, reference: v.reference })
+        // The figures are the same in every variant: once is enough.
+        .filter((spec) => i === 0 || spec.name === "reference")
+        .map((spec) => ({ questionId: q.id, spec })),
+    );
+  });
 }

@@ -1,10 +1,11 @@
 // What the student answered, read-only: the options with their choice (and, when revealed after release, the
 // correct ones), the text, or for a rendering the grader's images once released (a server-rendered picture of the
-// saved rendering parameters before that, or where the grader kept none).
+// saved rendering parameters before that, or where the grader kept none, at the size it is shown:
+// AnswerRenderings.tsx).
 import { taskMode, type GradedImages, type StudentQuestion } from "@volumevisual/quiz-schema";
-import { renderImageUrl } from "@volumevisual/renderer/core";
 import { referenceImageUrl } from "../api/quiz-api.ts";
 import { useQuiz } from "../state/quiz-slice.ts";
+import { AnswerRenderings } from "./AnswerRenderings.tsx";
 import { GradedImagesView } from "./GradedImagesView.tsx";
 import { QuizText } from "../text/QuizText.tsx";
 
@@ -72,30 +73,16 @@ export function AnswerSummary({
     <div className="vv-review__answer">
       <h3>Your answer</h3>
       {params ? (
-        <div className="vv-quiz-figures">
-          <figure className="vv-quiz-figure">
-            <img
-              src={renderImageUrl(params, { mode, width: 256, height: 256 })}
-              alt={`Your rendering (${mode === "ir" ? "isosurface" : "direct volume rendering"})`}
-              width={256}
-              height={256}
-              loading="lazy"
-            />
-            <figcaption>Your rendering</figcaption>
-          </figure>
-          {question.referenceImage !== "none" && (
-            <figure className="vv-quiz-figure">
-              <img
-                src={referenceImageUrl(attemptId, question.id, 256)}
-                alt="The reference image"
-                width={256}
-                height={256}
-                loading="lazy"
-              />
-              <figcaption>Reference</figcaption>
-            </figure>
-          )}
-        </div>
+        <AnswerRenderings
+          params={params}
+          mode={mode}
+          referenceUrl={
+            question.referenceImage !== "none" ? (size) => referenceImageUrl(attemptId, question.id, size) : null
+          }
+          alt={`Your rendering (${mode === "ir" ? "isosurface" : "direct volume rendering"})`}
+          caption="Your rendering"
+          lazy
+        />
       ) : (
         <p>No rendering parameters were saved (the question kept its starting state).</p>
       )}
