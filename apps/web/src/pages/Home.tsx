@@ -1,15 +1,16 @@
-// The landing page: what VolumeVisual is, the way into the study component (every study data set, by domain),
-// and for signed-in people their course's quizzes (GET /api/placements).
-import {
-  DatasetCatalogueSchema,
-  PlacementListSchema,
-  type DatasetView,
-  type Placement,
-} from "@volumevisual/quiz-schema";
+// The landing page: what VolumeVisual is and the way into the study component (every study data set, by domain),
+// and first, by role, the way to what each person came for: a student's quizzes and where they stand on each, a
+// TA's grading dashboards, an instructor's placements, authoring and placing a quiz; for nobody, how to sign in.
+import { DatasetCatalogueSchema, type DatasetView, type SessionInfo } from "@volumevisual/quiz-schema";
 import { useEffect, useState } from "react";
 import { Link } from "../router/router.tsx";
-import { authoringPath, quizPath, studyPath } from "../router/routes.ts";
+import { studyPath } from "../router/routes.ts";
 import { useSession } from "../lib/session/session.ts";
+import { SignInInvitation } from "./home/SignInInvitation.tsx";
+import { StaffPlacements } from "./home/StaffPlacements.tsx";
+import { StudentQuizzes } from "./home/StudentQuizzes.tsx";
+import { usePlacements } from "./home/use-placements.ts";
+import "./home/home.css";
 import { studyDatasets } from "../study/data/catalogue.ts";
 import "./pages.css";
 
@@ -32,24 +33,6 @@ function useStudyCatalogue() {
     };
   }, []);
   return { datasets, error };
-}
-
-function usePlacements(signedIn: boolean) {
-  const [placements, setPlacements] = useState<Placement[] | null>(null);
-  useEffect(() => {
-    if (!signedIn) return;
-    let live = true;
-    fetch("/api/placements", { credentials: "same-origin" })
-      .then(async (res) => (res.ok ? PlacementListSchema.parse(await res.json()).placements : []))
-      .then(
-        (p) => live && setPlacements(p),
-        () => live && setPlacements([]),
-      );
-    return () => {
-      live = false;
-    };
-  }, [signedIn]);
-  return placements;
 }
 
 function DatasetCards({ title, datasets }: { title: string; datasets: DatasetView[] }) {
@@ -75,16 +58,19 @@ function DatasetCards({ title, datasets }: { title: string; datasets: DatasetVie
   );
 }
 
-function due(p: Placement): string {
-  if (!p.settings.dueAt) return "no due date";
-  return `due ${new Date(p.settings.dueAt).toLocaleString(undefined, { dateStyle: "medium", timeStyle: "short" })}`;
+function ForRole({ session }: { session: SessionInfo }) {
+  const { state, reload } = usePlacements(session.course.id);
+  return session.role === "student" ? (
+    <StudentQuizzes session={session} state={state} />
+  ) : (
+    <StaffPlacements session={session} state={state} reload={reload} />
+  );
 }
 
 export function Home() {
   const session = useSession();
-  const signedIn = session.status === "ready" && session.session !== null;
+  const who = session.status === "ready" ? session.session : null;
   const { datasets, error } = useStudyCatalogue();
-  const placements = usePlacements(signedIn);
   const groups = datasets ? studyDatasets(datasets) : null;
 
   return (
@@ -106,34 +92,14 @@ export function Home() {
         </p>
       </section>
 
-      {signedIn && session.status === "ready" && session.session && (
-        <section className="vv-home__section" aria-labelledby="quizzes">
-          <h2 id="quizzes">Quizzes in {session.session.course.title}</h2>
-          {session.session.role === "instructor" && (
-            <p>
-              <Link href={authoringPath()}>Write and publish the course&apos;s own quizzes</Link>
-            </p>
-          )}
-          {placements === null && <p role="status">Loading your course's quizzes…</p>}
-          {placements?.length === 0 && <p>No quizzes have been placed in this course yet.</p>}
-          {placements && placements.length > 0 && (
-            <ul className="vv-quiz-list">
-              {placements.map((p) => (
-                <li key={p.id}>
-                  <Link href={quizPath(p.id)}>{p.title || p.quiz.title}</Link>
-                  <span className="vv-muted">
-                    {" "}
-                    · {p.quiz.questionCount} questions · {due(p)}
-                    {p.me?.attemptsLeft !== undefined && p.me.attemptsLeft !== null
-                      ? ` · ${p.me.attemptsLeft} attempts left`
-                      : ""}
-                  </span>
-                </li>
-              ))}
-            </ul>
-          )}
-        </section>
+      {session.status === "loading" && (
+        <p className="vv-home__section" role="status">
+          Loading your course…
+        </p>
       )}
+      {/* Keyed by the session, so that signing in as someone else starts from that person's list. */}
+      {who && <ForRole key={`${who.user.id}/${who.course.id}/${who.role}`} session={who} />}
+      {session.status === "ready" && !who && <SignInInvitation devSignIn={session.devSignIn} />}
 
       <section className="vv-home__section vv-home__learn" aria-labelledby="learn">
         <h2 id="learn">Two techniques, one data set</h2>

@@ -1,10 +1,11 @@
 // The header bar on every page: logo and name (home), the main links, the view hints on the study pages, and who
-// is signed in.
+// is signed in (SessionControls).
 import { Link } from "../router/router.tsx";
 import { authoringPath } from "../router/routes.ts";
 import { useSession } from "../lib/session/session.ts";
 import { InputHints } from "./InputHints.tsx";
 import { Logo } from "./Logo.tsx";
+import { SessionControls } from "./SessionControls.tsx";
 
 export interface AppHeaderProps {
   /** The current page's route name, to mark its link. */
@@ -12,8 +13,6 @@ export interface AppHeaderProps {
   /** Show how to rotate, pan and zoom (the study component and the quiz player). */
   hints?: boolean;
 }
-
-const ROLE: Record<string, string> = { student: "student", ta: "teaching assistant", instructor: "instructor" };
 
 export function AppHeader({ current, hints = false }: AppHeaderProps) {
   const session = useSession();
@@ -39,16 +38,7 @@ export function AppHeader({ current, hints = false }: AppHeaderProps) {
         )}
       </nav>
       {hints && <InputHints />}
-      <span className="vv-header__session">
-        {session.status === "ready" &&
-          (session.session ? (
-            <>
-              {session.session.user.displayName} · {ROLE[session.session.role] ?? session.session.role}
-            </>
-          ) : session.devSignIn ? (
-            <Link href="/sign-in">Sign in</Link>
-          ) : null)}
-      </span>
+      <SessionControls />
     </header>
   );
 }
