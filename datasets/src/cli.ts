@@ -5,6 +5,7 @@ import { UnknownDatasetError } from "./build/build-catalogue.ts";
 import { CatalogueError } from "./catalogue.ts";
 import { UsageError } from "./cli/args.ts";
 import { buildCommand, buildUsage } from "./commands/build.ts";
+import { galleryCommand, galleryUsage } from "./commands/gallery.ts";
 import { importCommand, importUsage } from "./commands/import.ts";
 import { isosurfaceCommand, isosurfaceUsage } from "./commands/isosurface.ts";
 import { listCommand } from "./commands/list.ts";
@@ -18,6 +19,7 @@ const USAGE = `usage: npm run datasets -- <command>
   ${isosurfaceUsage}
   ${similarityUsage}
   ${previewUsage}
+  ${galleryUsage}
   list
   readme`;
 
@@ -43,6 +45,9 @@ async function main(argv: string[]): Promise<number> {
       return 0;
     case "readme":
       await readmeCommand(rest);
+      return 0;
+    case "gallery":
+      await galleryCommand(rest);
       return 0;
     case undefined:
     case "help":

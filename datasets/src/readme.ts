@@ -65,6 +65,9 @@ from \`catalogue/*.json\` by \`npm run datasets -- readme\`; edit the entries, n
   function, view, sampling rate, lighting, isovalue) in \`RenderParams\` units. The schema is \`DatasetEntrySchema\`
   in \`packages/quiz-schema/src/dataset-manifest.ts\`. Edit an entry to change its defaults and check the result with
   \`npm run datasets -- preview ID\` (a PNG of the default DVR and isosurface); \`npm run datasets -- list\` shows the ids.
+  \`npm run datasets -- gallery [ID...]\` redraws \`docs/defaults-gallery.md\`, the previews of the whole study set, so
+  the change shows in its images' diff. Where jittered rays look better (sharp surfaces that ring at sampling rate 1),
+  the defaults say \`"jitter": true\`: the study component's views jitter them; grading never does.
 - \`volumes/<id>/<variable>.<ext>\` is the shipped volume: the source's own compressed file where it has one (VTK XML
   \`.vti\` with zlib, NIfTI \`.nii.gz\`), otherwise gzip-encoded NRRD. Nothing ships uncompressed.
 - \`npm run datasets -- build [ID...]\` derives what the product serves, into \`DATA_DIR/datasets\` (\`.data/datasets\` by
@@ -74,8 +77,9 @@ from \`catalogue/*.json\` by \`npm run datasets -- readme\`; edit the entries, n
 - \`npm run datasets -- import FILE --id ID\` adds a volume in any supported format (raw, NRRD, NIfTI, VTI,
   MetaImage, legacy VTK) to the catalogue.
 
-**Domain**: *medical* for scanned data (CT, MRI), *scientific* for simulated or synthetic data, the way the
-paper's Table 1 files its Bonsai and Lobster scans under medical. **Set**: as in the paper, the *study* set is for
+**Domain**: *medical* for scans of living things (CT, MRI of people, animals and plants, the way the paper's Table 1
+files its Bonsai and Lobster scans under medical), *scientific* for simulated or synthetic data and for industrial
+scans of machines and objects (engine, car part, teapot). **Set**: as in the paper, the *study* set is for
 exploring, the *quiz* set holds data students first meet in a quiz. **Relation to the paper**: *same* (the paper's
 file, or bit-exact), *close copy* (the same data regenerated, or a lossy copy), *different scan* (another scan of the
 same kind of subject), *stand-in* (different data of the same kind, used where the paper's is not available; it is

@@ -3,10 +3,16 @@
 // browser needed). For tuning the defaults in catalogue/<id>.json.
 import { writeFile } from "node:fs/promises";
 import { parseArgs } from "node:util";
-import { datasetRenderParams, datasetVariable } from "@volumevisual/quiz-schema";
+import {
+  datasetRenderParams,
+  datasetVariable,
+  type DatasetEntry,
+  type DatasetVariable,
+  type RenderParams,
+} from "@volumevisual/quiz-schema";
 import { renderDvrReference, renderIsosurfaceReference } from "@volumevisual/renderer/core";
 import { encodePng, marchingCubes } from "@volumevisual/volume";
-import { CatalogueError, loadCatalogue } from "../catalogue.ts";
+import { CatalogueError, loadCatalogue, type Catalogue } from "../catalogue.ts";
 import { positiveInteger, UsageError } from "../cli/args.ts";
 import { progressBar } from "../cli/progress.ts";
 import { loadDatasetVolume } from "../load-volume.ts";
@@ -29,16 +35,44 @@ export async function previewCommand(argv: string[]): Promise<void> {
   if (!id || extra.length) throw new UsageError(`usage: ${previewUsage}`);
   const size = positiveInteger("size", values.size, 256, 32, 1024);
   const catalogue = await loadCatalogue(cataloguePaths(values.root ? { root: values.root } : {}));
+  const preview = await renderPreview(catalogue, id, values.variable, size);
+  const out = values.out ?? `${id}${preview.entry.variables.length > 1 ? `-${preview.variable.id}` : ""}.png`;
+  await writeFile(out, preview.png);
+  process.stdout.write(
+    `wrote ${out}: ${preview.entry.title} (${preview.variable.name}), DVR left, isosurface at ${preview.params.isovalue} right\n`,
+  );
+}
+
+export interface Preview {
+  entry: DatasetEntry;
+  variable: DatasetVariable;
+  params: RenderParams;
+  /** DVR left, isosurface right, each size x size. */
+  png: Uint8Array;
+}
+
+/** A data set's defaults as the study component opens it, drawn by the CPU reference renderers. */
+export async function renderPreview(
+  catalogue: Catalogue,
+  id: string,
+  variableId: string | undefined,
+  size: number,
+): Promise<Preview> {
   const entry = catalogue.get(id);
   if (!entry) throw new CatalogueError(`no data set "${id}" in the catalogue`);
-  const variable = datasetVariable(entry, values.variable);
-  if (!variable) throw new CatalogueError(`data set "${id}" has no variable "${values.variable ?? ""}"`);
-  const out = values.out ?? `${id}${entry.variables.length > 1 ? `-${variable.id}` : ""}.png`;
+  const variable = datasetVariable(entry, variableId);
+  if (!variable) throw new CatalogueError(`data set "${id}" has no variable "${variableId ?? ""}"`);
   const params = datasetRenderParams(entry, variable.id);
   const volume = await loadDatasetVolume(catalogue, id, variable.id);
-  const bar = progressBar(`preview ${id}`);
+  const bar = progressBar(`preview ${id}${entry.variables.length > 1 ? `/${variable.id}` : ""}`);
   bar.update(0.05, "direct volume rendering");
-  const dvr = renderDvrReference(volume, params, { width: size, height: size });
+  // As the study component draws it: jittered where the data set's defaults ask for it.
+  const dvr = renderDvrReference(
+    volume,
+    params,
+    { width: size, height: size },
+    entry.defaults.jitter ? { jitterSeed: 1 } : {},
+  );
   bar.update(0.7, "isosurface");
   const ir = renderIsosurfaceReference(volume, marchingCubes(volume, params.isovalue), params, {
     width: size,
@@ -49,9 +83,7 @@ export async function previewCommand(argv: string[]): Promise<void> {
     rgba.set(dvr.pixels.subarray(y * size * 4, (y + 1) * size * 4), y * size * 8);
     rgba.set(ir.pixels.subarray(y * size * 4, (y + 1) * size * 4), y * size * 8 + size * 4);
   }
-  await writeFile(out, await encodePng(size * 2, size, rgba));
+  const png = await encodePng(size * 2, size, rgba);
   bar.done();
-  process.stdout.write(
-    `wrote ${out}: ${entry.title} (${variable.name}), DVR left, isosurface at ${params.isovalue} right\n`,
-  );
+  return { entry, variable, params, png };
 }

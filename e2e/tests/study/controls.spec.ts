@@ -131,3 +131,17 @@ test("superimposed draws the isosurface inside the volume rendering", async ({ p
   expect(samePixels(before.ir, after.ir)).toBe(true);
   await expect(page.getByTestId("pipeline-dvr")).toContainText("rays stop at the opaque isosurface");
 });
+
+test("a click on a panel focuses it, so the arrow keys turn the view at once", async ({ page }) => {
+  await openStudy(page, "/study/fuel");
+  const before = await bothPanels(page);
+  const view = page.getByRole("group", { name: "Isosurface rendering view" });
+  const box = (await view.boundingBox())!;
+  // A plain click, no drag: the view stays as it was, but the panel takes the keyboard.
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(view).toBeFocused();
+  await page.keyboard.press("ArrowLeft");
+  const after = await bothPanels(page);
+  expect(changedFraction(before.dvr, after.dvr)).toBeGreaterThan(0.005);
+  expect(changedFraction(before.ir, after.ir)).toBeGreaterThan(0.005);
+});

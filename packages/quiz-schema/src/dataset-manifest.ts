@@ -35,6 +35,12 @@ export const DatasetDefaultsSchema = z.object({
   /** In data units. */
   isovalue: z.number(),
   background: HexColorSchema.default("#ffffff"),
+  /**
+   * Jitter each ray's first sample in the interactive views and the defaults gallery: it turns the wood-grain rings
+   * that sharp surfaces show at a sampling rate of 1 into fine noise. Not a render parameter: grading and quiz
+   * reference images never jitter. Absent is off.
+   */
+  jitter: z.boolean().optional(),
 });
 
 /** One scalar field of a data set. Single-variable data sets have exactly one, whose id is "value". */

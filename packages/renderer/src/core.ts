@@ -18,6 +18,8 @@ export {
   projectToPixel,
   volumeBox,
 } from "./core/camera.ts";
+export type { PixelBounds } from "./core/view-fit.ts";
+export { boxFitsViewport, projectedBoxBounds } from "./core/view-fit.ts";
 export type { Mat4, Quat, Vec3 } from "./core/mat4.ts";
 export { conjugateQuat, multiplyQuat, normalizeQuat, quatFromAxisAngle, rotateVector } from "./core/quat.ts";
 export { SCREEN_DIRECTION_VECTORS, VOLUME_AXIS_VECTORS, axisAngleDeg } from "./core/view-axes.ts";

@@ -1,7 +1,9 @@
 // How to change the view, in the header (paper section 4, Figure 1: "hints about how to change the view with
-// mouse, keyboard, or touchpad"). The full key list comes from the renderer's camera controller (CAMERA_KEYS).
+// mouse, keyboard, or touchpad"). The full key list comes from the renderer's camera controller (CAMERA_KEYS). They
+// show only while a 3D view is on the page (view-presence.ts): hints for a view that is not there only confuse.
 import { CAMERA_KEYS } from "@volumevisual/renderer/core";
 import { useId, useState } from "react";
+import { useThreeDViewPresent } from "./view-presence.ts";
 
 const Mouse = () => (
   <svg width="14" height="18" viewBox="0 0 14 18" aria-hidden="true">
@@ -30,6 +32,8 @@ const Touch = () => (
 export function InputHints() {
   const [open, setOpen] = useState(false);
   const id = useId();
+  const present = useThreeDViewPresent();
+  if (!present) return null;
   return (
     <>
       <button

@@ -67,7 +67,11 @@ export function createCameraController(options: CameraControllerOptions): Camera
       const pan = e.pointerType === "mouse" && (e.button === 1 || e.button === 2 || e.shiftKey || e.ctrlKey);
       if (pointers.size === 0) options.onGesture?.(true);
       pointers.set(e.pointerId, { ...p, pan });
+      // preventDefault (no text selection, no native drag) also cancels the browser's focus-on-click, so focus the
+      // panel here: a click must make the arrow keys work at once. A control inside the panel keeps its own focus.
       e.preventDefault();
+      const control = e.target instanceof Element ? e.target.closest("button, a, input, select, textarea") : null;
+      if (!(control && element.contains(control))) element.focus({ preventScroll: true });
     };
 
     const onPointerMove = (e: PointerEvent) => {

@@ -2,19 +2,38 @@
 // and when the answer key is shown.
 import type { EffectiveSettings } from "@volumevisual/quiz-schema";
 
-/** The browser's time zone, e.g. "Europe/Berlin (UTC+01:00)". */
-export function timeZoneLabel(at: Date = new Date()): string {
-  const zone = Intl.DateTimeFormat().resolvedOptions().timeZone;
-  const minutes = -at.getTimezoneOffset();
+const UTC_NAMES = new Set(["UTC", "Etc/UTC", "Etc/GMT", "GMT", "Etc/Universal", "Etc/Zulu", "Universal", "Zulu"]);
+
+/** A zone's offset from UTC at an instant, in minutes east, read from Intl so any zone (not just the browser's) works. */
+function offsetMinutes(at: Date, zone: string): number {
+  const name = new Intl.DateTimeFormat("en-US", { timeZone: zone, timeZoneName: "longOffset" })
+    .formatToParts(at)
+    .find((p) => p.type === "timeZoneName")?.value;
+  const m = name?.match(/^GMT([+-−])(\d{2}):(\d{2})$/);
+  if (!m) return -at.getTimezoneOffset();
+  const minutes = Number(m[2]) * 60 + Number(m[3]);
+  return m[1] === "+" ? minutes : -minutes;
+}
+
+/**
+ * A time zone in words, e.g. "Europe/Berlin, UTC+01:00", or plain "UTC" where the zone is UTC itself (never
+ * "UTC (UTC+00:00)"). No parentheses of its own, so callers can put it in theirs without nesting them.
+ */
+export function timeZoneLabel(
+  at: Date = new Date(),
+  zone: string = Intl.DateTimeFormat().resolvedOptions().timeZone,
+): string {
+  const minutes = offsetMinutes(at, zone);
+  if (UTC_NAMES.has(zone) && minutes === 0) return "UTC";
   const sign = minutes >= 0 ? "+" : "−";
   const abs = Math.abs(minutes);
   const hh = String(Math.floor(abs / 60)).padStart(2, "0");
   const mm = String(abs % 60).padStart(2, "0");
-  return `${zone} (UTC${sign}${hh}:${mm})`;
+  return `${zone}, UTC${sign}${hh}:${mm}`;
 }
 
-/** "Monday, 2 March 2026, 17:00 (Europe/Berlin (UTC+01:00))": always with the zone, so nobody misreads it. */
-export function formatInstant(iso: string): string {
+/** "Monday, 2 March 2026, 17:00 (Europe/Berlin, UTC+01:00)": always with the zone, so nobody misreads it. */
+export function formatInstant(iso: string, zone: string = Intl.DateTimeFormat().resolvedOptions().timeZone): string {
   const d = new Date(iso);
   const text = d.toLocaleString(undefined, {
     weekday: "long",
@@ -23,8 +42,9 @@ export function formatInstant(iso: string): string {
     day: "numeric",
     hour: "2-digit",
     minute: "2-digit",
+    timeZone: zone,
   });
-  return `${text} (${timeZoneLabel(d)})`;
+  return `${text} (${timeZoneLabel(d, zone)})`;
 }
 
 export function formatMinutes(minutes: number): string {

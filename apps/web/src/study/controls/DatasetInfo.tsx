@@ -36,7 +36,11 @@ export function DatasetInfo() {
           {formatDataValue(variable.range[1], variable.range, variable.unit)} ({variable.type})
         </dd>
         <dt>Domain</dt>
-        <dd>{dataset.domain === "medical" ? "Medical (scanned)" : "Scientific (simulated or synthetic)"}</dd>
+        <dd>
+          {dataset.domain === "medical"
+            ? "Medical (scanned anatomy)"
+            : "Scientific (simulated, synthetic or an industrial scan)"}
+        </dd>
       </dl>
       {dataset.paper && (
         <p className="vv-info__paper">

@@ -5,11 +5,11 @@ import { useStudy } from "../store/context.tsx";
 import { formatFixed, formatPercent } from "../state/format.ts";
 import { type Axis, LIMITS } from "../state/params-edits.ts";
 import { linearScale, logScale } from "../state/slider-scale.ts";
+import { VIEW_SCALE } from "./view-scale.ts";
 import { Segmented, Slider, Switch } from "./primitives.tsx";
 
 const UNIT = linearScale(0, 1, 0.01);
 const TRANSLATE = linearScale(LIMITS.translate[0], LIMITS.translate[1], 0.01);
-const SCALE = logScale(LIMITS.scale[0], LIMITS.scale[1], 300, 3);
 const SHININESS = logScale(LIMITS.shininess[0], LIMITS.shininess[1], 160, 3);
 const SAMPLING = logScale(LIMITS.samplingRate[0], LIMITS.samplingRate[1], 220, 2);
 const AXES: Axis[] = ["x", "y", "z"];
@@ -159,7 +159,7 @@ export function ViewingGroup({ disabled }: GroupProps) {
       <Slider
         label="Scale"
         value={view.scale}
-        scale={SCALE}
+        scale={VIEW_SCALE}
         format={(v) => `${formatFixed(v, v < 1 ? 2 : 1)}×`}
         valueText={(v) => `${formatFixed(v, 2)} times (0.05 to 20)`}
         disabled={disabled}

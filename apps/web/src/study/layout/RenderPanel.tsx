@@ -4,6 +4,7 @@
 import type { PanelMode } from "@volumevisual/renderer";
 import { type ReactNode, useId, useRef, useState } from "react";
 import { useElementSize } from "../../lib/dom/use-element-size.ts";
+import { useThreeDView } from "../../shell/view-presence.ts";
 import { PipelineStrip } from "../pipeline/PipelineStrip.tsx";
 import { useStudy } from "../store/context.tsx";
 import type { Technique } from "../state/pipeline.ts";
@@ -32,6 +33,7 @@ export function RenderPanel(props: RenderPanelProps) {
   const viewRef = useRef<HTMLDivElement>(null);
   const stage = useStage();
   useStagePanel(props.id, viewRef, props.mode);
+  useThreeDView();
   const size = useElementSize(viewRef);
   const technique = TECHNIQUE[props.mode];
   const showPipeline = useStudy((s) => s.showPipeline);

@@ -52,6 +52,16 @@ describe("pipeline focus", () => {
     expect(pipelineFocus("lighting")).toMatchObject({ dvr: { step: "compositing" }, ir: { step: "shading" } });
   });
 
+  it("describes the view mode the user switched to, superimposed and back to side by side", () => {
+    expect(pipelineFocus("view-mode", "superimposed").dvr?.explanation).toMatch(/^Superimposed: /);
+    const back = pipelineFocus("view-mode", "side-by-side");
+    expect(back.dvr).toEqual({
+      step: "compositing",
+      explanation: "Side by side: rays blend the whole volume; no isosurface stops them.",
+    });
+    expect(back.ir).toBeNull();
+  });
+
   it("shows the isovalue reaching the DVR when the surface is superimposed", () => {
     expect(pipelineFocus("isovalue", "superimposed").dvr).toMatchObject({ step: "compositing" });
   });

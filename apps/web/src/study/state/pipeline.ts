@@ -133,6 +133,12 @@ const TABLE: Table = {
 /** The step of each technique that `control` belongs to; null where the control does not touch the technique. */
 export function pipelineFocus(control: ControlId, viewMode: ViewMode = "side-by-side"): PipelineFocus {
   const entry = TABLE[control];
+  // The table's view-mode line describes superimposing; going back to side by side must not keep saying so.
+  if (control === "view-mode" && viewMode === "side-by-side")
+    return {
+      ...entry,
+      dvr: { step: "compositing", explanation: "Side by side: rays blend the whole volume; no isosurface stops them." },
+    };
   if (control === "isovalue" && viewMode === "superimposed")
     return {
       ...entry,
