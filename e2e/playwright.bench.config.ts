@@ -19,7 +19,7 @@ export default defineConfig({
     env: {
       ...server.env,
       PORT: String(port),
-      ...(process.env["DATABASE_URL"] ? {} : { DATA_DIR: ".data/bench" }),
+      ...(process.env["DATABASE_URL"] ? {} : { DATA_DIR: process.env["BENCH_DATA_DIR"] ?? ".data/bench" }),
     },
   },
 });

@@ -24,6 +24,17 @@ describe("loadConfig", () => {
     expect(loadConfig({ NODE_ENV: "test", GRADER_WORKERS: "2" }).graderWorkers).toBe(2);
   });
 
+  it("renders quiz images ahead at the player's size, not in tests unless asked, at the sizes it is told", () => {
+    expect(loadConfig({}).quizImagesAhead).toEqual([512]);
+    expect(loadConfig({ NODE_ENV: "test" }).quizImagesAhead).toEqual([]);
+    expect(loadConfig({ NODE_ENV: "test", QUIZ_IMAGES_AHEAD: "128" }).quizImagesAhead).toEqual([128]);
+    expect(loadConfig({ QUIZ_IMAGES_AHEAD: "512,768,512" }).quizImagesAhead).toEqual([512, 768]);
+    expect(loadConfig({ QUIZ_IMAGES_AHEAD: "off" }).quizImagesAhead).toEqual([]);
+    expect(() => loadConfig({ QUIZ_IMAGES_AHEAD: "500" })).toThrow(
+      'Configuration error: QUIZ_IMAGES_AHEAD must be off or sizes of 128, 256, 512, 768, e.g. 512 (got "500").',
+    );
+  });
+
   it("treats empty variables as unset", () => {
     expect(loadConfig({ PORT: "", DATABASE_URL: "" }).PORT).toBe(3000);
   });

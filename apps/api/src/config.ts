@@ -1,5 +1,6 @@
 // Process configuration, read once at start from the environment and validated with zod. A bad value ends the
 // process with one line that names the variable and says what to fix.
+import { QUIZ_IMAGE_SIZES, type QuizImageSize } from "@volumevisual/quiz-schema";
 import { z } from "zod";
 
 const postgresUrl = z
@@ -114,6 +115,21 @@ export const ConfigSchema = z.object({
     .default(120),
   /** The first wait before a failed grading try is retried; doubles per failure, up to 10 minutes. */
   GRADER_RETRY_MS: z.coerce.number().int("must be a whole number").min(1).max(600_000).default(5000),
+  /** How much a course may keep in shared volumes (apps/api/src/course-volumes/), in megabytes of uploaded files. */
+  COURSE_VOLUME_QUOTA_MB: z.coerce
+    .number({ error: "must be a number of megabytes" })
+    .min(1, "must be 1-1048576")
+    .max(1_048_576, "must be 1-1048576")
+    .default(2048),
+  /**
+   * The sizes (comma-separated, of 128, 256, 512, 768) of the quiz reference images and figures rendered ahead when
+   * a quiz is installed or published (quiz/images/quiz-image-service.ts), or `off`. Default 512, the quiz player's
+   * size; off when NODE_ENV=test, whose servers render only what a test asks for.
+   */
+  QUIZ_IMAGES_AHEAD: z
+    .string()
+    .regex(/^(off|(128|256|512|768)(,(128|256|512|768))*)$/, "must be off or sizes of 128, 256, 512, 768, e.g. 512")
+    .optional(),
   /** The longest one /api/render image may take (anyone may ask for one); past it the request answers 503. */
   RENDER_TIMEOUT_SECONDS: z.coerce
     .number({ error: "must be a number of seconds" })
@@ -142,6 +158,8 @@ export type Config = Omit<z.infer<typeof ConfigSchema>, "HOST"> & {
   ltiRegistration: "open" | "invite" | "off";
   /** GRADER_WORKERS, defaulting to 1 (0 in tests, which start their own workers). */
   graderWorkers: number;
+  /** QUIZ_IMAGES_AHEAD as sizes; empty when off. */
+  quizImagesAhead: QuizImageSize[];
 };
 
 export class ConfigError extends Error {
@@ -176,7 +194,15 @@ export function loadConfig(env: NodeJS.ProcessEnv = process.env): Config {
     devSignIn,
     ltiRegistration,
     graderWorkers: config.GRADER_WORKERS ?? (config.NODE_ENV === "test" ? 0 : 1),
+    quizImagesAhead: quizImageSizesOf(config.QUIZ_IMAGES_AHEAD ?? (config.NODE_ENV === "test" ? "off" : "512")),
   };
+}
+
+function quizImageSizesOf(value: string): QuizImageSize[] {
+  if (value === "off") return [];
+  return [...new Set(value.split(",").map(Number))].filter((n): n is QuizImageSize =>
+    (QUIZ_IMAGE_SIZES as readonly number[]).includes(n),
+  );
 }
 
 /**

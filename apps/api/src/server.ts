@@ -15,6 +15,7 @@ import { startGraderProcesses } from "./grading/supervisor.ts";
 import type { Logger } from "./logger.ts";
 import { startLti } from "./lti/start.ts";
 import { startDeadlineSweeper } from "./quiz/sweeper.ts";
+import { inBackground, prepareInstalledQuizImages } from "./quiz/images/quiz-image-service.ts";
 import { defaultQuizDir, syncQuizzes } from "./quiz/sync.ts";
 import { loadInstalledSurveys } from "./survey/load-surveys.ts";
 
@@ -55,6 +56,9 @@ export async function startServer(config: Config, log: Logger): Promise<RunningS
     await syncQuizzes(db, defaultQuizDir, log);
     loadInstalledSurveys(log);
     ctx.attachDb(db);
+    // Every image a quiz can show, rendered before a student asks (quiz/images/quiz-image-service.ts); no request
+    // waits for it, and the server answers meanwhile.
+    inBackground(ctx, "rendering the installed quizzes' images ahead", () => prepareInstalledQuizImages(ctx));
     const sweeper = startDeadlineSweeper(db, log);
     const lti = await startLti(db, log, {
       retryBaseMs: config.LTI_RETRY_MS,

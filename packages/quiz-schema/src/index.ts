@@ -64,6 +64,32 @@ export {
   ReleaseResultSchema,
   RevealAnswersSchema,
 } from "./api/placement.ts";
+export type { NewPlacement, PlaceableQuiz, PlaceableQuizList } from "./api/placement-create.ts";
+export {
+  NewPlacementSchema,
+  PLACEMENT_TITLE_MAX,
+  PlaceableQuizListSchema,
+  PlaceableQuizSchema,
+} from "./api/placement-create.ts";
+export type {
+  CourseVolume,
+  CourseVolumeAccepted,
+  CourseVolumeList,
+  CourseVolumeUploadMetadata,
+  CourseVolumeUse,
+} from "./api/course-volumes.ts";
+export {
+  COURSE_VOLUME_ID_PATTERN,
+  CourseVolumeAcceptedSchema,
+  CourseVolumeIdSchema,
+  CourseVolumeInUseSchema,
+  CourseVolumeListSchema,
+  CourseVolumeSchema,
+  CourseVolumeStateSchema,
+  CourseVolumeUploadMetadataSchema,
+  CourseVolumeUseSchema,
+  isCourseVolumeId,
+} from "./api/course-volumes.ts";
 export type {
   GradingFailureReason,
   GradingJobView,
@@ -289,6 +315,8 @@ export {
   DatasetVariableViewSchema,
   DatasetViewSchema,
 } from "./api/datasets.ts";
+export type { QuizImageSize } from "./api/quiz-images.ts";
+export { DEFAULT_QUIZ_IMAGE_SIZE, QUIZ_IMAGE_SIZES, quizImageSizeFor } from "./api/quiz-images.ts";
 export type { RenderImageMode, RenderQuery, RenderRequest } from "./api/render.ts";
 export {
   RENDER_MAX_PIXELS,

@@ -14,6 +14,23 @@ export type { ImportOptions, VolumeFormat } from "./formats/options.ts";
 export { VOLUME_FORMATS } from "./formats/options.ts";
 export { detectFormat, importVolume } from "./formats/import.ts";
 export { layoutFromFileName } from "./formats/raw.ts";
+export type { RawGuess, RawNameHints } from "./formats/raw-guesses.ts";
+export { guessRawLayouts, rawNameHints } from "./formats/raw-guesses.ts";
+
+// DICOM series (through dicom-parser): readDicomSeries(files) => { volume, series, ignoredSeries, ignoredFiles,
+// notes }; importDicomSeries(files) => Volume. Slices ordered by position on the slice normal, rescale applied.
+export type { DicomSeriesOptions, DicomSeriesResult, DicomSeriesSummary } from "./dicom/import-series.ts";
+export { importDicomSeries, readDicomSeries } from "./dicom/import-series.ts";
+export { isDicom } from "./dicom/dicom-file.ts";
+export { transferSyntaxName } from "./dicom/transfer-syntaxes.ts";
+
+// Whatever a user dropped: openVolumeFiles(files, options?) => { kind: "volume", ... } or
+// { kind: "needs_raw_parameters", guesses }. Zips are unpacked (fflate) after their declared sizes are checked.
+export type { NamedBytes } from "./files/named-bytes.ts";
+export type { OpenFilesOptions, OpenedVolumeFiles } from "./files/open-files.ts";
+export { openVolumeFiles } from "./files/open-files.ts";
+export type { UnzipLimits } from "./files/zip.ts";
+export { isZip, unzipFiles } from "./files/zip.ts";
 
 // Marching cubes: marchingCubes(volume, isovalue, options?) => { positions, normals, indices }. Positions are
 // voxel index * spacing (add volume.origin for world space), normals point to lower values, shared vertices.
@@ -25,6 +42,8 @@ export { triangleCount, vertexCount } from "./marching-cubes/mesh-builder.ts";
 // The browser mesh format (VVM1): quantized positions, octahedral normals, delta-varint indices.
 export type { DecodedMesh, EncodedMeshInfo } from "./mesh/mesh-codec.ts";
 export { MeshFormatError, decodeMesh, encodeMesh, readMeshInfo } from "./mesh/mesh-codec.ts";
+// The mesh format on the wire (VVM2): meshoptimizer's vertex and index codecs over quantized positions and normals.
+export { decodeCompressedMesh, encodeCompressedMesh, readCompressedMeshInfo } from "./mesh/compressed-mesh.ts";
 export { encodePly } from "./mesh/ply.ts";
 
 // Statistics for the transfer-function editor.

@@ -15,6 +15,8 @@ export interface ServedFile {
   gzip: boolean;
   /** Offer it as a download under this name. */
   downloadName?: string;
+  /** For some callers only (a course's own volume): no shared cache may keep it. */
+  private?: boolean;
 }
 
 function acceptsGzip(req: Request): boolean {
@@ -41,7 +43,7 @@ export async function sendFile(req: Request, res: Response, file: ServedFile): P
   const etag = `"${file.sha256.slice(0, 32)}${file.gzip && !gzipOut ? "-identity" : ""}"`;
   res.setHeader("ETag", etag);
   // Outputs are rebuilt in place under the same URL: let caches keep them, but revalidate (a cheap 304).
-  res.setHeader("Cache-Control", "public, no-cache");
+  res.setHeader("Cache-Control", file.private ? "private, no-cache" : "public, no-cache");
   if (file.gzip) res.setHeader("Vary", "Accept-Encoding");
   if (matches(req.headers["if-none-match"], etag)) {
     res.status(304).end();

@@ -39,6 +39,7 @@ export function buildView(
         vertices: r.vertices,
         triangles: r.triangles,
         bytes: record.files[r.file]?.bytes ?? 0,
+        meshBytes: r.meshBytes,
         url: `${variableUrl(id, variable)}/meshes/${index}`,
       })),
     };

@@ -1,8 +1,9 @@
 // The grader's renderer: a headless render pool (one long-lived Chromium with one page, reused across jobs; the
 // page keeps the last volume uploaded, so a batch on one data set uploads it once), rendering without jitter.
 import type { RenderMode } from "@volumevisual/quiz-schema";
-import { createRenderPool, loadCatalogueVolume, type RenderPool } from "@volumevisual/renderer/headless";
+import { createRenderPool, type RenderPool } from "@volumevisual/renderer/headless";
 import { catalogueRoot } from "../datasets/catalogue-root.ts";
+import { datasetResolver } from "../render/render-pools.ts";
 import type { GradingRenderer } from "./grade-answer.ts";
 
 export interface PoolRenderer extends GradingRenderer {
@@ -14,6 +15,8 @@ export function createGradingRenderer(options: {
   size: number;
   timeoutMs: number;
   datasetsRoot?: string | undefined;
+  /** Volumes shared to courses (course-volumes/); the worker checks the attempt's course before it renders one. */
+  courseVolumesRoot?: string | undefined;
 }): PoolRenderer {
   const root = catalogueRoot(options.datasetsRoot);
   const pool = createRenderPool({
@@ -24,7 +27,7 @@ export function createGradingRenderer(options: {
     width: options.size,
     height: options.size,
     timeoutMs: options.timeoutMs,
-    resolveDataset: (id, variable) => loadCatalogueVolume(root, id, variable),
+    resolveDataset: datasetResolver(root, options.courseVolumesRoot),
   });
   return {
     pool,

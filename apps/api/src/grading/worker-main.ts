@@ -8,6 +8,7 @@ import { closeDb, createDb, dbOptionsOf } from "../db/client.ts";
 import { assertReachable } from "../db/connect.ts";
 import { applyMigrations, pendingMigrationsAt } from "../db/migrations.ts";
 import { createLogger } from "../logger.ts";
+import { courseVolumesRoot } from "../course-volumes/service.ts";
 import { createGradingRenderer } from "./render-pool-renderer.ts";
 import { registerWorker } from "./worker-registry.ts";
 import { startGradingWorker } from "./worker.ts";
@@ -35,6 +36,7 @@ const renderer = createGradingRenderer({
   size: config.GRADER_RENDER_SIZE,
   timeoutMs: config.GRADER_RENDER_TIMEOUT_SECONDS * 1000,
   datasetsRoot: config.DATASETS_ROOT,
+  courseVolumesRoot: courseVolumesRoot(config),
 });
 const worker = startGradingWorker({
   db,

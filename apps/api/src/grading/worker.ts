@@ -21,6 +21,7 @@ import { attemptQuestion } from "../quiz/attempt-questions.ts";
 import { quizVersion } from "../quiz/quiz-store.ts";
 import { GradingFailure, failureOf } from "./failures.ts";
 import { failRegradeItem, finishFailed, finishGraded, type HeldJob, type Timings } from "./finish-job.ts";
+import { assertCourseDataset } from "./course-datasets.ts";
 import { ReferenceCache, gradeAnswer, type GradingRenderer } from "./grade-answer.ts";
 import { GRADING_QUEUE } from "./jobs.ts";
 
@@ -86,7 +87,10 @@ export function startGradingWorker(o: GradingWorkerOptions): GradingWorker {
     quizVersionId: string;
   }): Promise<{ question: ParameterTask; params: RenderParams }> {
     const { questions } = await quizVersion(o.db, job.quizVersionId);
-    const attempt = await o.db.attempt.findUnique({ where: { id: job.attemptId }, select: { seed: true } });
+    const attempt = await o.db.attempt.findUnique({
+      where: { id: job.attemptId },
+      select: { seed: true, resourceLink: { select: { courseId: true } } },
+    });
     if (!attempt) throw new GradingFailure("invalid-submission", "The attempt of this answer no longer exists.");
     // The attempt's variant: graded against its own reference and rubric, never the question's.
     const question = attemptQuestion(questions, job.questionId, attempt.seed);
@@ -104,6 +108,10 @@ export function startGradingWorker(o: GradingWorkerOptions): GradingWorker {
     }
     if (value.kind !== "parameter-task")
       throw new GradingFailure("invalid-submission", `The saved answer is a ${value.kind} answer, not parameters.`);
+    await assertCourseDataset(o.db, attempt.resourceLink.courseId, [
+      question.scene.dataset.id,
+      value.params.dataset.id,
+    ]);
     return { question, params: value.params };
   }
 

@@ -106,7 +106,7 @@ const UNSAFE = new Set(["post", "put", "patch", "delete"]);
  * Cross-site request forgery: a cookie-carrying request from another site must not change anything. Browsers send
  * Origin on every cross-origin POST/PUT/PATCH/DELETE and Sec-Fetch-Site on all of them; either one is enough.
  */
-function assertSameSite(req: Request, publicUrl: string | undefined): void {
+export function assertSameSite(req: Request, publicUrl: string | undefined): void {
   const site = req.get("sec-fetch-site");
   if (site && site !== "same-origin" && site !== "none")
     throw forbidden("Cross-site requests may not change anything.");

@@ -43,7 +43,7 @@ describe("the web app", () => {
     expect(res.status).toBe(200);
     expect(res.headers.get("x-content-type-options")).toBe("nosniff");
     const p = csp(res);
-    expect(p.get("script-src")).toEqual(["'self'"]);
+    expect(p.get("script-src")).toEqual(["'self'", "'wasm-unsafe-eval'"]);
     expect(p.get("style-src")).toEqual(["'self'"]);
     expect(p.get("worker-src")).toEqual(["'self'"]);
     expect(p.get("object-src")).toEqual(["'none'"]);

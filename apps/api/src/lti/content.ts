@@ -3,6 +3,7 @@
 // link names still exists and may be placed in its course (a course quiz never opens in another course).
 import { resolve } from "node:path";
 import { cataloguePaths, loadCatalogue, type Catalogue } from "@volumevisual/datasets";
+import { isCourseVolumeId } from "@volumevisual/quiz-schema";
 import type { Config } from "../config.ts";
 import { catalogueRoot } from "../datasets/catalogue-root.ts";
 import type { Db } from "../db/client.ts";
@@ -72,15 +73,35 @@ export function catalogueFor(config: Pick<Config, "DATASETS_ROOT" | "DATA_DIR">)
   return c;
 }
 
-export async function datasetChoices(config: Pick<Config, "DATASETS_ROOT" | "DATA_DIR">): Promise<DatasetChoice[]> {
+/** The catalogue's data sets, then (given the course) the volumes shared to that course, newest first. */
+export async function datasetChoices(
+  config: Pick<Config, "DATASETS_ROOT" | "DATA_DIR">,
+  course?: { db: Db; courseId: string },
+): Promise<DatasetChoice[]> {
   const c = await catalogueFor(config);
-  return c.manifest.datasets.map((d) => ({
+  const shipped = c.manifest.datasets.map((d) => ({
     id: d.id,
     title: d.title,
     set: d.set,
     domain: d.domain,
     description: d.description,
   }));
+  if (!course) return shipped;
+  const shared = await course.db.courseVolume.findMany({
+    where: { courseId: course.courseId, state: "ready" },
+    orderBy: { createdAt: "desc" },
+    select: { id: true, title: true, description: true },
+  });
+  return [
+    ...shipped,
+    ...shared.map((v) => ({
+      id: v.id,
+      title: v.title,
+      set: "study" as const,
+      domain: "scientific" as const,
+      description: v.description || "Shared to this course by its instructor.",
+    })),
+  ];
 }
 
 /** Why a quiz cannot be placed in a course, for the person who tried: gone, another course's, or unpublished. */
@@ -113,6 +134,16 @@ export async function findContent(
     if (reason === null && q) return { kind: "quiz", quizId: q.id, title: q.title };
     if (refusal) refusal.reason = reason ?? "missing";
     return null;
+  }
+  if (want.datasetId && isCourseVolumeId(want.datasetId)) {
+    // A course's shared volume is linked only from that course.
+    const v = courseId
+      ? await db.courseVolume.findFirst({
+          where: { id: want.datasetId, courseId, state: "ready" },
+          select: { id: true, title: true },
+        })
+      : null;
+    return v ? { kind: "study", datasetId: v.id, title: v.title } : null;
   }
   if (want.datasetId) {
     const d = (await catalogueFor(config)).get(want.datasetId);

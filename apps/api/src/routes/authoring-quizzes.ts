@@ -25,6 +25,7 @@ import {
 } from "../authoring/course-quizzes.ts";
 import { draftView, saveDraft } from "../authoring/draft.ts";
 import { publishCourseQuiz } from "../authoring/publish.ts";
+import { inBackground, prepareQuizVersionImages } from "../quiz/images/quiz-image-service.ts";
 import { listVersions, versionContent } from "../authoring/versions.ts";
 import type { AppContext } from "../context.ts";
 import { defineRoute } from "../http/api-route.ts";
@@ -151,6 +152,10 @@ export function authoringQuizRoutes(ctx: AppContext): Router {
     errors: [400, 404, 409, 422],
     handler: async ({ auth, params, body }) => {
       const { created, version } = await publishCourseQuiz(db(), auth, params.quizId, body);
+      // Its students' reference images and figures are rendered now, not when the first of them opens a question.
+      inBackground(ctx, "rendering a published quiz's images ahead", () =>
+        prepareQuizVersionImages(ctx, version.id, "published"),
+      );
       return created ? { status: 201 as const, body: version } : { status: 200 as const, body: version };
     },
   });

@@ -12,6 +12,7 @@ import { catalogueRoot } from "../datasets/catalogue-root.ts";
 import { defineRoute } from "../http/api-route.ts";
 import { HttpError } from "../http/errors.ts";
 import { createDraftRenders, DraftRendersBusyError } from "../render/draft-renders.ts";
+import { courseVolumesRoot } from "../course-volumes/service.ts";
 import { createQuizImagePool } from "../render/render-pools.ts";
 
 const sourceOf = (params: RenderParams) =>
@@ -24,7 +25,7 @@ export function authoringRenderRoutes(ctx: AppContext, given?: RenderPool): Rout
   let pool = given ?? null;
   const authoringPool = () => {
     if (!pool) {
-      const made = createQuizImagePool(catalogueRoot(ctx.config.DATASETS_ROOT));
+      const made = createQuizImagePool(catalogueRoot(ctx.config.DATASETS_ROOT), courseVolumesRoot(ctx.config));
       ctx.onClose(() => made.close());
       pool = made;
     }

@@ -19,6 +19,7 @@ import { anonymous, type Client } from "../testing/clients.ts";
 import { testCourse } from "../testing/course.ts";
 import { startTestServer, type TestServer } from "../testing/test-server.ts";
 import { courseImageDir } from "./course-images.ts";
+import { createUpload, uploadOffset } from "../course-volumes/testing/tus-client.ts";
 
 type Actor = "anon" | "studentA" | "studentB" | "ta" | "instructor" | "studentY" | "instructorY";
 const ACTORS: Actor[] = ["anon", "studentA", "studentB", "ta", "instructor", "studentY", "instructorY"];
@@ -43,6 +44,8 @@ interface Ids {
   /** Course X's images: one to fetch (its URL), one to delete. */
   courseImageUrl: string;
   courseImageToDelete: string;
+  /** An unfinished upload of course X's, to delete (course-volumes/). */
+  courseVolumeToDelete: string;
   /** Course quizzes of course X: one published (version 1), one to save a draft of, one to publish, one to delete. */
   courseQuiz: string;
   courseQuizDraft: { id: string; updatedAt: string };
@@ -81,6 +84,13 @@ const RULES: Record<string, Rule> = {
   },
   "get /quizzes": { path: () => "/api/quizzes", expect: [401, 403, 403, 200, 200, 403, 200] },
   "get /placements": { path: () => "/api/placements", expect: [401, 200, 200, 200, 200, 200, 200] },
+  // Course-scoped by the session: course Y's instructor places the shipped quiz in Y, never in X.
+  "post /placements": {
+    path: () => "/api/placements",
+    body: { quizId: "volumevisual-paper", title: "Placed by the authorization test" },
+    expect: [401, 403, 403, 403, 201, 403, 201],
+  },
+  "get /placeable-quizzes": { path: () => "/api/placeable-quizzes", expect: [401, 403, 403, 403, 200, 403, 200] },
   "get /placements/:placementId": {
     path: (i) => `/api/placements/${i.placementX}`,
     expect: [401, 200, 200, 200, 200, 404, 404],
@@ -445,6 +455,11 @@ const RULES: Record<string, Rule> = {
     path: (i) => i.courseImageUrl,
     expect: [401, 200, 200, 200, 200, 404, 404],
   },
+  "get /course-volumes": { path: () => "/api/course-volumes", expect: [401, 403, 403, 403, 200, 403, 200] },
+  "delete /course-volumes/:id": {
+    path: (i) => `/api/course-volumes/${i.courseVolumeToDelete}`,
+    expect: [401, 403, 403, 403, 204, 403, 404],
+  },
   "get /authoring/quizzes": { path: () => "/api/authoring/quizzes", expect: [401, 403, 403, 403, 200, 403, 200] },
   "post /authoring/quizzes": {
     path: () => "/api/authoring/quizzes",
@@ -602,6 +617,11 @@ beforeAll(async () => {
     ...(await rubricFixtures(x.placementId)),
     ...(await regradeRequestFixtures(x.placementId, attemptB.id)),
     ...(await courseImageFixtures(x.courseId)),
+    courseVolumeToDelete: (
+      await db.courseVolume.create({
+        data: { id: "course-authzdelete1", courseId: x.courseId, title: "To delete", fileName: "a.nrrd", bytes: 10n },
+      })
+    ).id,
     ...(await courseQuizFixtures(x.courseId, x.instructor.userId)),
     ...(await questionTestFixtures(x.courseId)),
   };
@@ -759,6 +779,30 @@ describe("authorization", () => {
       body: JSON.stringify({ version: 99, value: { kind: "single-choice", optionId: "a" } }),
     });
     expect(res.status).toBe(403);
+  });
+
+  // The resumable upload is mounted outside defineRoute (course-volumes/uploads.ts says why), so it is not in the
+  // table above; the same callers, the same rules: instructors only, and an upload only for its own course.
+  it("guards the resumable volume upload like a route", async () => {
+    // Fresh sessions: the table above signs its callers out.
+    const x = await testCourse(server, "authz-tus-x");
+    const y = await testCourse(server, "authz-tus-y");
+    const callers = [
+      anonymous(server),
+      await x.member("Alice", "student"),
+      await x.member("Bob", "student"),
+      await x.member("Terry", "ta"),
+      x.instructor,
+      await y.member("Yara", "student"),
+      y.instructor,
+    ];
+    const created: number[] = [];
+    for (const who of callers) created.push((await createUpload(server, who, 100)).status);
+    expect(created).toEqual([401, 403, 403, 403, 201, 403, 201]);
+    const upload = await createUpload(server, x.instructor, 100);
+    const heads: number[] = [];
+    for (const who of callers) heads.push((await uploadOffset(server, who, upload.url!)).status);
+    expect(heads).toEqual([401, 403, 403, 403, 200, 403, 404]);
   });
 
   it("lists only the caller's own course", async () => {

@@ -11,7 +11,7 @@
 //   GET /api/datasets/:id/variables/:variable/stats.json      histogram (256 bins) and gradient statistics
 //   GET /api/datasets/:id/variables/:variable/similarity.json the isosurface similarity map and representatives
 //   GET /api/datasets/:id/variables/:variable/similarity.png  the map as a picture
-//   GET /api/datasets/:id/variables/:variable/meshes/:index   representative isosurface `index` (VVM1 binary)
+//   GET /api/datasets/:id/variables/:variable/meshes/:index   representative isosurface `index` (VVM2 binary)
 // Files carry strong ETags (content hashes) and are sent gzip-compressed to clients that accept it; the JSON views
 // carry content ETags too.
 import { resolve } from "node:path";
@@ -24,14 +24,17 @@ import {
   RenderParamsSchema,
   datasetRenderParams,
   datasetVariable,
+  isCourseVolumeId,
   type DatasetEntry,
   type DatasetVariable,
 } from "@volumevisual/quiz-schema";
 import { variableCacheDir, type BuildRecord, type Catalogue } from "@volumevisual/datasets";
 import { Router, type Request, type Response } from "express";
 import { z } from "zod";
+import type { Auth } from "../auth/session.ts";
 import type { AppContext } from "../context.ts";
-import { BuildFailedError } from "../datasets/builder.ts";
+import { courseVolumeService } from "../course-volumes/service.ts";
+import { BuildFailedError, type BuildCoordinator } from "../datasets/builder.ts";
 import { sendFile } from "../datasets/serve-file.ts";
 import { createDatasetService, type DatasetService } from "../datasets/service.ts";
 import { datasetView, variableView, volumeFileName } from "../datasets/views.ts";
@@ -53,44 +56,74 @@ export function datasetRoutes(
 ): Router {
   const router = Router();
   const done = { status: 200 as const, body: undefined };
+  // Volumes shared to a course (course-volumes/) are data sets of that course alone: "course-" ids are looked up
+  // there, for the caller's session course, and are "not found" to everyone else (their existence is not told).
+  const courseVolumes = courseVolumeService(ctx);
 
-  async function find(
-    id: string,
-    variableId?: string,
-  ): Promise<{ catalogue: Catalogue; entry: DatasetEntry; variable: DatasetVariable }> {
+  interface Found {
+    catalogue: Catalogue;
+    entry: DatasetEntry;
+    variable: DatasetVariable;
+    coordinator: () => Promise<BuildCoordinator>;
+  }
+
+  async function findEntry(id: string, auth: Auth | null) {
+    if (isCourseVolumeId(id)) {
+      const entry = await courseVolumes.entry(auth?.courseId ?? null, id);
+      if (!entry)
+        throw notFound(
+          `No data set "${id}" in your course: a volume shared to a course is for that course's members only. GET /api/datasets lists the ones you can open.`,
+        );
+      return {
+        catalogue: courseVolumes.catalogueOf([entry]),
+        entry,
+        coordinator: () => Promise.resolve(courseVolumes.coordinator()),
+      };
+    }
     const catalogue = await service.catalogue();
     const entry = catalogue.get(id);
     if (!entry) throw notFound(`No data set "${id}". GET /api/datasets lists them.`);
+    return { catalogue, entry, coordinator: () => service.coordinator() };
+  }
+
+  async function find(id: string, variableId: string | undefined, auth: Auth | null): Promise<Found> {
+    const { catalogue, entry, coordinator } = await findEntry(id, auth);
     const variable = datasetVariable(entry, variableId);
     if (!variable)
       throw notFound(
         `Data set "${id}" has no variable "${variableId ?? ""}"; it has ${entry.variables.map((v) => v.id).join(", ")}.`,
       );
-    return { catalogue, entry, variable };
+    return { catalogue, entry, variable, coordinator };
   }
 
-  async function view(catalogue: Catalogue, entry: DatasetEntry) {
-    const coordinator = await service.coordinator();
+  async function view(
+    catalogue: Catalogue,
+    entry: DatasetEntry,
+    getCoordinator: () => Promise<BuildCoordinator> = () => service.coordinator(),
+  ) {
+    const coordinator = await getCoordinator();
     const variables = await Promise.all(
       entry.variables.map(async (v) => {
         const target = service.target(entry, v);
         return variableView(entry, v, await service.cachedBuild(catalogue, target), coordinator.status(target));
       }),
     );
-    return datasetView(entry, variables);
+    const shown = datasetView(entry, variables);
+    return isCourseVolumeId(entry.id) ? { ...shown, courseVolume: true as const } : shown;
   }
 
   /** The up-to-date build, waiting for it if needed; null after answering 503 (still building) itself. */
   async function built(
     res: Response,
     params: { id: string; variable: string },
+    auth: Auth | null,
   ): Promise<{ record: BuildRecord; dir: string } | null> {
-    const { catalogue, entry, variable } = await find(params.id, params.variable);
+    const { catalogue, entry, variable, coordinator: getCoordinator } = await find(params.id, params.variable, auth);
     const target = service.target(entry, variable);
     const dir = variableCacheDir(catalogue.paths, entry.id, variable.id);
     const cached = await service.cachedBuild(catalogue, target);
     if (cached) return { record: cached, dir };
-    const coordinator = await service.coordinator();
+    const coordinator = await getCoordinator();
     let timer: NodeJS.Timeout | undefined;
     const timeout = new Promise<null>((finish) => (timer = setTimeout(() => finish(null), waitMs)));
     try {
@@ -116,12 +149,18 @@ export function datasetRoutes(
     return null;
   }
 
-  async function sendBuilt(req: Request, res: Response, params: z.output<typeof Variable>, name: string) {
-    const b = await built(res, params);
+  async function sendBuilt(
+    req: Request,
+    res: Response,
+    params: z.output<typeof Variable>,
+    name: string,
+    auth: Auth | null,
+  ) {
+    const b = await built(res, params, auth);
     if (!b) return done;
     const file = b.record.files[name];
     if (!file) throw notFound(`This build has no ${name}.`);
-    await sendFile(req, res, { path: resolve(b.dir, name), ...file });
+    await sendFile(req, res, { path: resolve(b.dir, name), ...file, private: isCourseVolumeId(params.id) });
     return done;
   }
 
@@ -137,7 +176,7 @@ export function datasetRoutes(
       responses: { 200: body },
       errors: [404, 500],
       etag: true,
-      handler: ({ req, res, params }) => sendBuilt(req, res, params, name),
+      handler: ({ req, res, params, auth }) => sendBuilt(req, res, params, name, auth),
     });
 
   defineRoute(ctx, router, {
@@ -145,12 +184,20 @@ export function datasetRoutes(
     path: "/datasets",
     tag: "datasets",
     summary: "The data set catalogue, with each variable's files and the state of its build",
+    description:
+      "The shipped catalogue, then the volumes shared to the caller's course (marked `courseVolume`), newest first.",
     access: "public",
     responses: { 200: DatasetCatalogueSchema },
     etag: true,
-    handler: async () => {
+    handler: async ({ auth }) => {
       const catalogue = await service.catalogue();
       const datasets = await Promise.all(catalogue.manifest.datasets.map((entry) => view(catalogue, entry)));
+      if (auth) {
+        const shared = await courseVolumes.entries(auth.courseId);
+        const own = courseVolumes.catalogueOf(shared);
+        const coordinator = () => Promise.resolve(courseVolumes.coordinator());
+        datasets.push(...(await Promise.all(shared.map((entry) => view(own, entry, coordinator)))));
+      }
       return { status: 200 as const, body: { version: catalogue.manifest.version, datasets } };
     },
   });
@@ -176,9 +223,9 @@ export function datasetRoutes(
     responses: { 200: DatasetViewSchema },
     errors: [404],
     etag: true,
-    handler: async ({ params }) => {
-      const { catalogue, entry } = await find(params.id);
-      return { status: 200 as const, body: await view(catalogue, entry) };
+    handler: async ({ params, auth }) => {
+      const { catalogue, entry, coordinator } = await findEntry(params.id, auth);
+      return { status: 200 as const, body: await view(catalogue, entry, coordinator) };
     },
   });
 
@@ -192,8 +239,8 @@ export function datasetRoutes(
     responses: { 200: { binary: "application/octet-stream" } },
     errors: [404],
     etag: true,
-    handler: async ({ req, res, params }) => {
-      const { catalogue, entry, variable } = await find(params.id, params.variable);
+    handler: async ({ req, res, params, auth }) => {
+      const { catalogue, entry, variable } = await find(params.id, params.variable, auth);
       await sendFile(req, res, {
         path: catalogue.fileOf(variable),
         sha256: variable.fileSha256,
@@ -201,6 +248,7 @@ export function datasetRoutes(
         contentType: "application/octet-stream",
         gzip: false,
         downloadName: volumeFileName(entry, variable),
+        private: isCourseVolumeId(entry.id),
       });
       return done;
     },
@@ -216,8 +264,8 @@ export function datasetRoutes(
     responses: { 200: RenderParamsSchema },
     errors: [404],
     etag: true,
-    handler: async ({ params }) => {
-      const { entry, variable } = await find(params.id, params.variable);
+    handler: async ({ params, auth }) => {
+      const { entry, variable } = await find(params.id, params.variable, auth);
       return { status: 200 as const, body: datasetRenderParams(entry, variable.id) };
     },
   });
@@ -236,17 +284,17 @@ export function datasetRoutes(
     method: "get",
     path: "/datasets/:id/variables/:variable/meshes/:index",
     tag: "datasets",
-    summary: "Representative isosurface `index` (VVM1, in ascending isovalue order), built on first request",
+    summary: "Representative isosurface `index` (VVM2, in ascending isovalue order), built on first request",
     access: "public",
     params: Mesh,
     responses: { 200: { binary: "application/vnd.volumevisual.mesh" } },
     errors: [404, 500],
     etag: true,
-    handler: async ({ req, res, params }) => {
+    handler: async ({ req, res, params, auth }) => {
       const index = Number(params.index);
       if (!/^\d+$/.test(params.index) || !Number.isSafeInteger(index))
         throw notFound(`No mesh "${params.index}": meshes are numbered from 0.`);
-      return sendBuilt(req, res, params, `meshes/${index}.vvm.gz`);
+      return sendBuilt(req, res, params, `meshes/${index}.vvm2.gz`, auth);
     },
   });
 

@@ -8,6 +8,7 @@ import { authoringQuizRoutes } from "./authoring-quizzes.ts";
 import { authoringRenderRoutes } from "./authoring-render.ts";
 import { authoringTestRoutes } from "./authoring-tests.ts";
 import { courseImageRoutes } from "./course-images.ts";
+import { courseVolumeRoutes } from "./course-volumes.ts";
 import { dashboardOverviewRoutes } from "./dashboard-overview.ts";
 import { dashboardQuestionRoutes } from "./dashboard-questions.ts";
 import { dashboardRequestRoutes } from "./dashboard-requests.ts";
@@ -17,6 +18,7 @@ import { devSignInRoutes } from "./dev-sign-in.ts";
 import { gradingRoutes } from "./grading.ts";
 import { ltiApiRoutes } from "./lti-api.ts";
 import { openApiRoutes } from "./openapi.ts";
+import { placementCreateRoutes } from "./placement-create.ts";
 import { placementRoutes } from "./placements.ts";
 import { quizImageRoutes } from "./quiz-images.ts";
 import { quizRoutes } from "./quizzes.ts";
@@ -32,6 +34,7 @@ export function apiRoutes(ctx: AppContext): Router {
   router.use(devSignInRoutes(ctx));
   router.use(quizRoutes(ctx));
   router.use(placementRoutes(ctx));
+  router.use(placementCreateRoutes(ctx));
   router.use(attemptRoutes(ctx));
   router.use(gradingRoutes(ctx));
   router.use(quizImageRoutes(ctx));
@@ -51,6 +54,7 @@ export function apiRoutes(ctx: AppContext): Router {
   router.use(authoringRenderRoutes(ctx));
   router.use(authoringTestRoutes(ctx));
   router.use(courseImageRoutes(ctx));
+  router.use(courseVolumeRoutes(ctx));
   router.use(authoringExchangeRoutes(ctx));
   return router;
 }

@@ -41,7 +41,7 @@ export function ltiContentRoutes(ctx: AppContext): Router {
   // The course's own published quizzes are offered only in that course (lti/content.ts).
   const choices = async (courseId: string) => ({
     quizzes: await quizChoices(ctx.db(), courseId),
-    datasets: await datasetChoices(ctx.config),
+    datasets: await datasetChoices(ctx.config, { db: ctx.db(), courseId }),
   });
 
   const showDeepLinkPicker = async (res: Response, token: string, error?: string) => {

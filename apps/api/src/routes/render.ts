@@ -13,6 +13,7 @@ import {
   RENDER_MAX_SAMPLING_RATE,
   RenderQuerySchema,
   RenderRequestSchema,
+  isCourseVolumeId,
   safeMigrateRenderParams,
   type RenderParams,
   type RenderRequest,
@@ -21,9 +22,10 @@ import { RenderBusyError, RenderError, type RenderPool } from "@volumevisual/ren
 import { Router, type Request, type Response } from "express";
 import type { Auth } from "../auth/session.ts";
 import type { AppContext } from "../context.ts";
+import { courseOwnsVolume, courseVolumesRoot } from "../course-volumes/service.ts";
 import { catalogueRoot } from "../datasets/catalogue-root.ts";
 import { defineRoute } from "../http/api-route.ts";
-import { HttpError, badRequest, unauthorized } from "../http/errors.ts";
+import { HttpError, badRequest, notFound, unauthorized } from "../http/errors.ts";
 import { ClientLimiter, clientKey } from "../render/client-limits.ts";
 import { createPublicRenderPool } from "../render/render-pools.ts";
 
@@ -34,7 +36,8 @@ const CACHE_ENTRIES = 64;
 export function renderRoutes(ctx: AppContext, given?: RenderPool): Router {
   const router = Router();
   const timeoutMs = ctx.config.RENDER_TIMEOUT_SECONDS * 1000;
-  const pool = given ?? createPublicRenderPool(catalogueRoot(ctx.config.DATASETS_ROOT), timeoutMs);
+  const pool =
+    given ?? createPublicRenderPool(catalogueRoot(ctx.config.DATASETS_ROOT), timeoutMs, courseVolumesRoot(ctx.config));
   if (!given) ctx.onClose(() => pool.close());
   const cache = new Map<string, Buffer>();
   const limiter = new ClientLimiter(RENDER_PER_CLIENT);
@@ -51,6 +54,12 @@ export function renderRoutes(ctx: AppContext, given?: RenderPool): Router {
       );
     if (params.dataset.id.startsWith("synthetic:") && !auth)
       throw unauthorized("Sign in first (your session may have expired).");
+    // A course's shared volume renders for that course's members only; checked before the cache, which is shared.
+    if (
+      isCourseVolumeId(params.dataset.id) &&
+      !(auth && (await courseOwnsVolume(ctx.db(), auth.courseId, params.dataset.id)))
+    )
+      throw notFound(`No data set "${params.dataset.id}" in your course.`);
     const key = createHash("sha256")
       .update(JSON.stringify([params, input.mode, input.width, input.height]))
       .digest("base64url");

@@ -34,5 +34,7 @@ describe("studyPath", () => {
     expect(studyPath()).toBe("/study");
     expect(studyPath("climate")).toBe("/study/climate");
     expect(studyPath("climate", "?v=1&var=salt")).toBe("/study/climate?v=1&var=salt");
+    expect(studyPath("local:0a1b2c")).toBe("/study/local:0a1b2c");
+    expect(matchPath("/study/:datasetId", "/study/local:0a1b2c")).toEqual({ datasetId: "local:0a1b2c" });
   });
 });

@@ -61,11 +61,15 @@ export function matchRoute(pathname: string): RouteMatch {
 
 /** The study component's address for a data set, with an optional query (the view state, see study/url-state). */
 export function studyPath(datasetId?: string | null, query = ""): string {
-  const base = datasetId ? `/study/${encodeURIComponent(datasetId)}` : "/study";
+  // ":" is kept as it is (legal in a path): local volumes' ids ("local:<sha>", study/local/) read as typed.
+  const base = datasetId ? `/study/${encodeURIComponent(datasetId).replace(/%3A/g, ":")}` : "/study";
   return query ? `${base}?${query.replace(/^\?/, "")}` : base;
 }
 
 export const quizPath = (placementId: string) => `/quiz/${encodeURIComponent(placementId)}`;
+
+/** A placement's settings, for instructors (apps/web/src/placements/SettingsPage.tsx). */
+export const placementSettingsPath = (placementId: string) => `/placements/${encodeURIComponent(placementId)}/settings`;
 
 /** The grading overview of a placement (apps/web/src/grading/overview/). */
 export const gradingOverviewPath = (placementId: string) => `/placements/${encodeURIComponent(placementId)}/grading`;

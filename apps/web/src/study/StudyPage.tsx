@@ -6,8 +6,12 @@ import { historyKeyAction } from "../components/transfer-function/index.ts";
 import { Link, navigate } from "../router/router.tsx";
 import { studyPath } from "../router/routes.ts";
 import { ControlPanel } from "./controls/ControlPanel.tsx";
+import { ShareVolumePanel } from "./course-volumes/ShareVolumePanel.tsx";
 import { DatasetMenu } from "./controls/DatasetMenu.tsx";
 import { httpDatasetDeps } from "./data/dataset-deps.ts";
+import { createLocalStudy, type LocalStudy } from "./local/local-study.ts";
+import { LocalDropZone } from "./local/LocalDropZone.tsx";
+import { LocalVolumePanel } from "./local/LocalVolumePanel.tsx";
 import { RenderPanel } from "./layout/RenderPanel.tsx";
 import { createStage } from "./layout/stage.ts";
 import { StageProvider } from "./layout/stage-context.tsx";
@@ -23,11 +27,18 @@ import { useStudyUrl } from "./use-study-url.ts";
 import "./study.css";
 import "./controls/controls.css";
 
-function makeStudy(): { store: StudyStore; dispose: () => void; stage: ReturnType<typeof createStage> } {
-  const deps = httpDatasetDeps();
+function makeStudy(): {
+  store: StudyStore;
+  dispose: () => void;
+  stage: ReturnType<typeof createStage>;
+  local: LocalStudy;
+} {
+  // Local volumes (study/local/) are served beside the server's data sets by one routing DatasetDeps.
+  const local = createLocalStudy(httpDatasetDeps());
+  const deps = local.deps;
   const store = createStudyStore({ deps, preferences: loadPreferences() });
   const stage = createStage(store, (status) => store.getState().setRendererStatus(status));
-  return { store, stage, dispose: () => deps.dispose() };
+  return { store, stage, local, dispose: () => (deps.dispose(), local.dispose()) };
 }
 
 function Notices() {
@@ -70,8 +81,9 @@ function PanelLinks() {
   );
 }
 
-function Workspace() {
+function Workspace({ local }: { local: LocalStudy }) {
   const viewMode = useStudy((s) => s.viewMode);
+  const datasetId = useStudy((s) => s.load.datasetId);
   const status = useStudy((s) =>
     s.load.error ? "error" : isSettled(s.load, s.params?.isovalue ?? null) ? "ready" : "loading",
   );
@@ -101,12 +113,15 @@ function Workspace() {
             header={
               <div className="vv-control-panel__top">
                 <DatasetMenu onChoose={chooseDataset} />
+                <LocalVolumePanel store={local.panel} currentId={datasetId} onOpen={(id) => chooseDataset(id, null)} />
+                <ShareVolumePanel />
                 <PanelLinks />
               </div>
             }
           />
         }
       />
+      <LocalDropZone store={local.panel} />
       <Tour />
     </div>
   );
@@ -147,7 +162,7 @@ export default function StudyPage({ datasetId }: { datasetId: string | null }) {
   return (
     <StudyStoreProvider store={store}>
       <StageProvider stage={stage}>
-        <Workspace />
+        <Workspace local={study.local} />
       </StageProvider>
     </StudyStoreProvider>
   );

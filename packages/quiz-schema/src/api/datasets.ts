@@ -12,7 +12,7 @@ import {
 
 const vec3 = z.tuple([z.number(), z.number(), z.number()]);
 
-/** One representative isosurface of a built variable, with the URL of its mesh (VVM1). */
+/** One representative isosurface of a built variable, with the URL of its mesh (VVM2, volume mesh/compressed-mesh.ts). */
 export const DatasetRepresentativeSchema = z.object({
   isovalue: z.number(),
   /** Its place in the greedy selection, 0 the most representative. */
@@ -21,6 +21,8 @@ export const DatasetRepresentativeSchema = z.object({
   triangles: z.number().int(),
   /** Transfer size (gzip); a client may prefer marching cubes on the volume it has for very large meshes. */
   bytes: z.number().int(),
+  /** The VVM2 mesh's size once the transfer's gzip is undone (a progress bar's total); absent when unknown. */
+  meshBytes: z.number().int().optional(),
   url: z.string(),
 });
 export type DatasetRepresentative = z.output<typeof DatasetRepresentativeSchema>;
@@ -73,6 +75,8 @@ export type DatasetVariableView = z.output<typeof DatasetVariableViewSchema>;
 /** A manifest entry as the API serves it: the shipped fields, its URL, and the variables as views. */
 export const DatasetViewSchema = DatasetEntryFieldsSchema.omit({ variables: true }).extend({
   url: z.string(),
+  /** Present on a volume an instructor shared to the session's course (never on the shipped catalogue's). */
+  courseVolume: z.literal(true).optional(),
   variables: z.array(DatasetVariableViewSchema).min(1),
 });
 export type DatasetView = z.output<typeof DatasetViewSchema>;

@@ -1,6 +1,7 @@
 // A student's answer as staff review it: the options chosen (and the correct ones), the text, or for a parameter
 // task the grader's three images. Until the grader has rendered the answer, the server renders the saved
-// parameters instead (the /api/render image the study component uses without WebGL2), said so in its caption.
+// parameters instead (the /api/render image the study component uses without WebGL2, at the size it is shown:
+// quiz/results/AnswerRenderings.tsx), said so in its caption.
 import {
   taskMode,
   type AnswerValue,
@@ -9,8 +10,8 @@ import {
   type Question,
   type RenderParams,
 } from "@volumevisual/quiz-schema";
-import { renderImageUrl } from "@volumevisual/renderer/core";
 import { referenceImageUrl } from "../../quiz/api/quiz-api.ts";
+import { AnswerRenderings } from "../../quiz/results/AnswerRenderings.tsx";
 import { GradedImagesView } from "../../quiz/results/GradedImagesView.tsx";
 import { QuizText } from "../../quiz/text/QuizText.tsx";
 
@@ -23,30 +24,13 @@ function ServerRendering(props: { attemptId: string; question: ParameterTask; pa
       <p className="vv-muted">
         The grader has no images of this answer yet; until it has, the server renders the saved parameters.
       </p>
-      <div className="vv-quiz-figures">
-        <figure className="vv-quiz-figure">
-          <img
-            src={renderImageUrl(props.params, { mode, width: 256, height: 256 })}
-            alt="The student's rendering"
-            width={256}
-            height={256}
-          />
-          <figcaption>
-            The student&apos;s rendering ({mode.toUpperCase()}), rendered by the server, not the grader
-          </figcaption>
-        </figure>
-        {q.referenceImage !== "none" && (
-          <figure className="vv-quiz-figure">
-            <img
-              src={referenceImageUrl(props.attemptId, q.id, 256)}
-              alt="The reference image"
-              width={256}
-              height={256}
-            />
-            <figcaption>Reference</figcaption>
-          </figure>
-        )}
-      </div>
+      <AnswerRenderings
+        params={props.params}
+        mode={mode}
+        referenceUrl={q.referenceImage !== "none" ? (size) => referenceImageUrl(props.attemptId, q.id, size) : null}
+        alt="The student's rendering"
+        caption={`The student's rendering (${mode.toUpperCase()}), rendered by the server, not the grader`}
+      />
     </>
   );
 }

@@ -2,7 +2,7 @@
 // the study set grouped medical / scientific, and the variable of a multivariate data set. Choosing navigates, so
 // the address always names what is on screen and the back button goes to the previous data set.
 import { useId } from "react";
-import { studyDatasets } from "../data/catalogue.ts";
+import { courseDatasets, studyDatasets } from "../data/catalogue.ts";
 import { useStudy } from "../store/context.tsx";
 import { Segmented } from "./primitives.tsx";
 
@@ -18,6 +18,7 @@ export function DatasetMenu({ onChoose }: DatasetMenuProps) {
   const variable = useStudy((s) => s.variable);
   const note = useStudy((s) => s.noteControl);
   const groups = studyDatasets(catalogue.datasets);
+  const shared = courseDatasets(catalogue.datasets);
   // A quiz-set data set opened by its address is shown too, under its own heading.
   const other = catalogue.datasets.filter((d) => d.set !== "study" && d.id === datasetId);
   return (
@@ -46,6 +47,15 @@ export function DatasetMenu({ onChoose }: DatasetMenuProps) {
         {groups.scientific.length > 0 && (
           <optgroup label="Scientific">
             {groups.scientific.map((d) => (
+              <option key={d.id} value={d.id}>
+                {d.title}
+              </option>
+            ))}
+          </optgroup>
+        )}
+        {shared.length > 0 && (
+          <optgroup label="Shared to this course">
+            {shared.map((d) => (
               <option key={d.id} value={d.id}>
                 {d.title}
               </option>

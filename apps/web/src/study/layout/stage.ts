@@ -13,6 +13,7 @@ import {
   WebGL2UnavailableError,
 } from "@volumevisual/renderer";
 import type { StudyState, StudyStore } from "../store/study-store.ts";
+import { createFrameMarker } from "./frame-marks.ts";
 
 export type RendererStatus =
   | { state: "starting" }
@@ -42,6 +43,9 @@ export interface Stage {
   dispose(): void;
 }
 
+/** Any fixed seed: the jitter pattern stays the same from frame to frame, so a still view does not shimmer. */
+const JITTER_SEED = 1;
+
 export function createStage(store: StudyStore, onStatus: (status: RendererStatus) => void): Stage {
   let viewer: Viewer | null = null;
   let canvas: HTMLCanvasElement | null = null;
@@ -51,6 +55,9 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
   let frames = 0;
   let lastFrameMs: number | null = null;
   let appliedMesh: unknown = null;
+  let appliedJitter: number | null = null;
+  let appliedVolume: unknown = null;
+  const marker = createFrameMarker();
   const panels = new Map<string, PanelEntry>();
 
   const view = (): View => store.getState().params?.view ?? DEFAULT_VIEW;
@@ -72,9 +79,16 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
     if (!prev || s.volume !== prev.volume) {
       try {
         viewer.setVolume(s.volume);
+        appliedVolume = s.volume;
       } catch (err) {
         s.reportVolumeError(err instanceof Error ? err.message : String(err));
       }
+    }
+    // The data set's defaults say whether the rays' first samples are jittered (DatasetDefaults.jitter).
+    const jitter = s.dataset?.defaults.jitter === true ? JITTER_SEED : null;
+    if (jitter !== appliedJitter) {
+      appliedJitter = jitter;
+      viewer.setJitterSeed(jitter);
     }
     // A mesh is only shown with its own data set's volume (its placement comes from the volume's box).
     const mesh = s.volume ? s.mesh : null;
@@ -101,6 +115,7 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
           frames++;
           lastFrameMs = ms;
           target.dataset["frames"] = String(frames);
+          marker.drawn(store.getState(), appliedVolume, appliedMesh);
         },
       });
     } catch (err) {
@@ -113,6 +128,7 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
     }
     for (const p of panels.values()) p.handle = viewer.addPanel(p.element, p.mode);
     appliedMesh = null;
+    appliedJitter = null;
     apply(store.getState(), null);
     unsubscribe = store.subscribe((s, prev) => apply(s, prev));
     onStatus({ state: "ready" });

@@ -1,7 +1,8 @@
 // The dataset slice: the catalogue, the data set on screen, its volume, histogram, similarity map and isosurface,
 // and how far each has loaded. Opening a data set drops everything of the previous one at once (the panels go
 // blank, never stale) and ignores any late answer for it. The isosurface follows the isovalue:
-// a prebuilt representative mesh when it is small, else marching cubes in a worker on the loaded volume.
+// the prebuilt representative mesh when there is one (its neighbours fetched next), else marching cubes in a worker
+// on the loaded volume.
 import type {
   DatasetRepresentative,
   DatasetSimilarity,
@@ -15,7 +16,9 @@ import type { Volume } from "@volumevisual/volume";
 import type { StateCreator, StoreApi } from "zustand/vanilla";
 import { variableOf } from "../data/catalogue.ts";
 import type { DatasetDeps } from "../data/dataset-deps.ts";
-import { MeshCache, PREBUILT_MESH_MAX_BYTES } from "../data/mesh-cache.ts";
+import { isLocalId } from "../local/local-process.ts";
+import { MeshCache } from "../data/mesh-cache.ts";
+import { prefetchNeighbours } from "../data/mesh-prefetch.ts";
 import type { ViewState } from "../state/url-state.ts";
 import { idleLoad, type LoadState } from "./load-state.ts";
 import type { StudyState } from "./study-store.ts";
@@ -102,7 +105,8 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
         return;
       }
       const rep = representatives().find((r) => r.isovalue === isovalue);
-      const prebuilt = rep && rep.bytes <= PREBUILT_MESH_MAX_BYTES ? rep : null;
+      // Every representative has its prebuilt mesh (compressed, decoded in a worker: data/mesh-worker.ts).
+      const prebuilt = rep ?? null;
       if (!prebuilt && !volume) {
         // Marching cubes needs the volume; ensureMesh runs again when it arrives.
         patchLoad(generation, () => ({
@@ -124,6 +128,15 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
             )
           : await deps.extractMesh(volume!, isovalue);
         done(mesh, source);
+        if (prebuilt && current(generation) && signal)
+          void prefetchNeighbours(
+            deps,
+            meshes,
+            representatives(),
+            prebuilt,
+            (r) => MeshCache.key(dataset.id, variable.id, r.isovalue),
+            signal,
+          );
       } catch (err) {
         if (isAbort(err) || request !== meshRequest) return;
         patchLoad(generation, (l) => ({ mesh: { ...l.mesh, status: "error", error: message(err) } }));
@@ -259,7 +272,18 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
           }));
           return;
         }
-        const dataset = catalogue.datasets.find((d) => d.id === ref.id);
+        let dataset = catalogue.datasets.find((d) => d.id === ref.id);
+        if (!dataset && isLocalId(ref.id)) {
+          // A volume opened in this browser (study/local/) is in no server catalogue: the deps answer it.
+          try {
+            dataset = await deps.fetchDataset(ref.id, signal);
+          } catch (err) {
+            if (isAbort(err)) return;
+            patchLoad(generation, () => ({ error: message(err), params: "error" }));
+            return;
+          }
+          if (!current(generation)) return;
+        }
         if (!dataset) {
           patchLoad(generation, () => ({ error: `There is no data set "${ref.id}".`, params: "error" }));
           return;

@@ -166,7 +166,7 @@ describe("study store: opening data sets", () => {
     expect(isSettled(s.load, s.params!.isovalue)).toBe(true);
   });
 
-  it("takes a small prebuilt mesh for a representative and marching cubes for anything else", async () => {
+  it("takes the prebuilt mesh of any representative at once, its neighbour next, and marching cubes between", async () => {
     const a = dataset("a", [rep(10), rep(30, 50 * 1024 * 1024)]);
     const { deps, answer, calls } = controlledDeps([a]);
     const store = createStudyStore({ deps });
@@ -176,29 +176,34 @@ describe("study store: opening data sets", () => {
     await tick();
     answer("a/p", paramsFor("a", 10));
     await tick();
-    // A large mesh waits for the volume, then runs in the worker.
-    expect(calls).not.toContain("mesh/30");
+    // A large representative is fetched too, without waiting for the volume.
+    expect(calls.filter((c) => c.startsWith("mesh/"))).toEqual(["mesh/30"]);
+    answer("mesh/30", meshOf(9));
+    await tick();
+    expect(store.getState().load.mesh).toMatchObject({ status: "ready", isovalue: 30, source: "prebuilt" });
+    // Its neighbour on the isovalue axis is fetched next, into the cache.
+    expect(calls.filter((c) => c.startsWith("mesh/"))).toEqual(["mesh/30", "mesh/10"]);
+    answer("mesh/10", meshOf(3));
+    await tick();
+    const before = calls.length;
+    store.getState().setIsovalue(10);
+    await tick();
+    expect(calls.length).toBe(before);
+    expect(store.getState().load.mesh).toMatchObject({ status: "ready", isovalue: 10, source: "prebuilt" });
+    expect(store.getState().mesh?.indices.length).toBe(3);
+
+    // Between representatives: marching cubes, once the volume is in.
+    store.getState().setIsovalue(20);
+    await tick();
+    expect(calls).not.toContain("worker/20");
     expect(store.getState().load.mesh.status).toBe("loading");
     answer("a/v", volumeOf(1));
     await tick();
-    expect(calls).toContain("worker/30");
-    answer("worker/30", meshOf(9));
+    expect(calls).toContain("worker/20");
+    answer("worker/20", meshOf(6));
     await tick();
-    expect(store.getState().load.mesh).toMatchObject({ status: "ready", isovalue: 30, source: "worker" });
-
-    store.getState().setIsovalue(10);
-    await tick();
-    expect(calls).toContain("mesh/10");
-    expect(isSettled(store.getState().load, 10)).toBe(false);
-    answer("mesh/10", meshOf(3));
-    await tick();
-    expect(store.getState().load.mesh).toMatchObject({ status: "ready", isovalue: 10, source: "prebuilt" });
-    // Back to 30: from the cache, no new request.
-    const before = calls.length;
-    store.getState().setIsovalue(30);
-    await tick();
-    expect(calls.length).toBe(before);
-    expect(store.getState().mesh?.indices.length).toBe(9);
+    expect(store.getState().load.mesh).toMatchObject({ status: "ready", isovalue: 20, source: "worker" });
+    expect(store.getState().mesh?.indices.length).toBe(6);
   });
 
   it("reports an unknown data set and an unknown variable in words", async () => {
