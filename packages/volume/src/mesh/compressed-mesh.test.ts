@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { marchingCubes } from "../marching-cubes/marching-cubes.ts";
 import type { IsosurfaceMesh } from "../marching-cubes/mesh-builder.ts";
-import { marschnerLobb } from "../testing/fields.ts";
+import { marschnerLobb, sampleField } from "../testing/fields.ts";
 import { decodeCompressedMesh, encodeCompressedMesh, readCompressedMeshInfo } from "./compressed-mesh.ts";
 import { MeshFormatError } from "./mesh-codec.ts";
 
@@ -26,6 +26,30 @@ function triangleSet(mesh: IsosurfaceMesh, vertexKeys: string[]): string[] {
 
 describe("VVM2 mesh codec (meshoptimizer)", () => {
   const mesh = marchingCubes(marschnerLobb(48), 0.5);
+
+  it("decodes normals facing every octant within 1 degree (the octahedron's folded half included)", async () => {
+    const sphere = marchingCubes(
+      sampleField([24, 24, 24], [1, 1, 1], (x, y, z) => Math.hypot(x - 11.3, y - 11.6, z - 11.4)),
+      8,
+    );
+    const octants = new Set<number>();
+    for (let v = 0; v < sphere.normals.length; v += 3)
+      octants.add([0, 1, 2].reduce((o, k) => o | ((sphere.normals[v + k]! < 0 ? 1 : 0) << k), 0));
+    expect(octants.size).toBe(8);
+    const out = await decodeCompressedMesh(await encodeCompressedMesh(sphere, 8));
+    const lo = out.boundsMin;
+    const step = lo.map((l, k) => (out.boundsMax[k]! - l) / 65535);
+    const before = keys(sphere.positions, lo, step);
+    const decodedAt = new Map(keys(out.positions, lo, step).map((key, v) => [key, v]));
+    let worstDot = 1;
+    for (let v = 0; v < before.length; v++) {
+      const d = decodedAt.get(before[v]!)!;
+      let dot = 0;
+      for (let k = 0; k < 3; k++) dot += out.normals[3 * d + k]! * sphere.normals[3 * v + k]!;
+      worstDot = Math.min(worstDot, dot);
+    }
+    expect(worstDot).toBeGreaterThan(Math.cos((1 * Math.PI) / 180));
+  });
 
   it("keeps every triangle with its winding, positions within half a quantum and normals within 1 degree", async () => {
     const bytes = await encodeCompressedMesh(mesh, 0.5);

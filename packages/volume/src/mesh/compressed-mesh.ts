@@ -14,40 +14,14 @@
 import { MeshoptDecoder } from "meshoptimizer/decoder";
 import { MeshoptEncoder } from "meshoptimizer/encoder";
 import type { IsosurfaceMesh } from "../marching-cubes/mesh-builder.ts";
-import { type DecodedMesh, type EncodedMeshInfo, MeshFormatError } from "./mesh-codec.ts";
+import type { DecodedMesh, EncodedMeshInfo } from "./mesh-codec.ts";
+import { MeshFormatError, meshBounds, octDecodeInto, octEncode, readMeshHeader } from "./mesh-parts.ts";
 
 const MAGIC = 0x324d5656; // "VVM2" little-endian
 const HEADER = 56;
 const STRIDE = 8;
 
-function box(p: Float32Array): { min: number[]; max: number[] } {
-  if (p.length === 0) return { min: [0, 0, 0], max: [0, 0, 0] };
-  const min = [Infinity, Infinity, Infinity];
-  const max = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i += 3) {
-    for (let k = 0; k < 3; k++) {
-      const v = p[i + k]!;
-      if (v < min[k]!) min[k] = v;
-      if (v > max[k]!) max[k] = v;
-    }
-  }
-  return { min, max };
-}
-
 const toByte = (x: number) => Math.max(-127, Math.min(127, Math.round(x * 127)));
-
-/** The octahedral encoding of a unit vector, as two signed bytes. */
-function octEncode(x: number, y: number, z: number): [number, number] {
-  const l1 = Math.abs(x) + Math.abs(y) + Math.abs(z) || 1;
-  let u = x / l1;
-  let v = y / l1;
-  if (z < 0) {
-    const ou = u;
-    u = (1 - Math.abs(v)) * (ou >= 0 ? 1 : -1);
-    v = (1 - Math.abs(ou)) * (v >= 0 ? 1 : -1);
-  }
-  return [toByte(u), toByte(v)];
-}
 
 /** The mesh as VVM2 bytes (meshoptimizer's encoder is WASM, instantiated on first use). */
 export async function encodeCompressedMesh(mesh: IsosurfaceMesh, isovalue: number): Promise<Uint8Array> {
@@ -67,7 +41,7 @@ export async function encodeCompressedMesh(mesh: IsosurfaceMesh, isovalue: numbe
   }
   const header = new ArrayBuffer(HEADER);
   const view = new DataView(header);
-  const { min, max } = box(used);
+  const { min, max } = meshBounds(used);
   for (let k = 0; k < 3; k++) {
     view.setFloat32(24 + 4 * k, min[k]!, true);
     view.setFloat32(36 + 4 * k, max[k]!, true);
@@ -84,8 +58,8 @@ export async function encodeCompressedMesh(mesh: IsosurfaceMesh, isovalue: numbe
     }
     if (withNormals) {
       const [u, w] = octEncode(usedNormals[3 * v]!, usedNormals[3 * v + 1]!, usedNormals[3 * v + 2]!);
-      packed.setInt8(v * STRIDE + 6, u);
-      packed.setInt8(v * STRIDE + 7, w);
+      packed.setInt8(v * STRIDE + 6, toByte(u));
+      packed.setInt8(v * STRIDE + 7, toByte(w));
     }
   }
   const vertexStream =
@@ -111,17 +85,7 @@ export async function encodeCompressedMesh(mesh: IsosurfaceMesh, isovalue: numbe
 }
 
 export function readCompressedMeshInfo(bytes: Uint8Array): EncodedMeshInfo {
-  if (bytes.length < HEADER)
-    throw new MeshFormatError(`a VVM2 mesh needs a ${HEADER}-byte header, got ${bytes.length} bytes`);
-  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  if (view.getUint32(0, true) !== MAGIC) throw new MeshFormatError('not a VVM2 mesh (no "VVM2" magic)');
-  return {
-    vertices: view.getUint32(4, true),
-    triangles: view.getUint32(8, true),
-    isovalue: view.getFloat64(16, true),
-    boundsMin: [view.getFloat32(24, true), view.getFloat32(28, true), view.getFloat32(32, true)],
-    boundsMax: [view.getFloat32(36, true), view.getFloat32(40, true), view.getFloat32(44, true)],
-  };
+  return readMeshHeader(bytes, "VVM2", HEADER);
 }
 
 /** The mesh in VVM2 `bytes` (meshoptimizer's decoder is WASM, instantiated on first use). */
@@ -163,18 +127,7 @@ export async function decodeCompressedMesh(bytes: Uint8Array): Promise<DecodedMe
     positions[3 * v + 1] = lo[1] + pv.getUint16(at + 2, true) * step[1]!;
     positions[3 * v + 2] = lo[2] + pv.getUint16(at + 4, true) * step[2]!;
     if (withNormals) {
-      let x = pv.getInt8(at + 6) / 127;
-      let y = pv.getInt8(at + 7) / 127;
-      const z = 1 - Math.abs(x) - Math.abs(y);
-      if (z < 0) {
-        const ox = x;
-        x = (1 - Math.abs(y)) * (ox >= 0 ? 1 : -1);
-        y = (1 - Math.abs(ox)) * (y >= 0 ? 1 : -1);
-      }
-      const len = Math.sqrt(x * x + y * y + z * z) || 1;
-      normals[3 * v] = x / len;
-      normals[3 * v + 1] = y / len;
-      normals[3 * v + 2] = z / len;
+      octDecodeInto(pv.getInt8(at + 6) / 127, pv.getInt8(at + 7) / 127, normals, 3 * v);
     }
   }
   return { ...info, positions, normals, indices };

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { marchingCubes } from "../marching-cubes/marching-cubes.ts";
-import { marschnerLobb } from "../testing/fields.ts";
+import { marschnerLobb, sampleField } from "../testing/fields.ts";
 import { decodeMesh, encodeMesh, MeshFormatError, readMeshInfo } from "./mesh-codec.ts";
 import { encodePly } from "./ply.ts";
 
@@ -28,6 +28,25 @@ describe("VVM1 mesh codec", () => {
     expect(worstDot).toBeGreaterThan(0.99999);
     // About 10 bytes per vertex and under 2 per index.
     expect(bytes.length).toBeLessThan((mesh.positions.length / 3) * 10 + mesh.indices.length * 2 + 64);
+  });
+
+  it("decodes normals facing every octant (the octahedron's folded half included)", () => {
+    const sphere = marchingCubes(
+      sampleField([24, 24, 24], [1, 1, 1], (x, y, z) => Math.hypot(x - 11.3, y - 11.6, z - 11.4)),
+      8,
+    );
+    const octants = new Set<number>();
+    for (let v = 0; v < sphere.normals.length; v += 3)
+      octants.add([0, 1, 2].reduce((o, k) => o | ((sphere.normals[v + k]! < 0 ? 1 : 0) << k), 0));
+    expect(octants.size).toBe(8);
+    const out = decodeMesh(encodeMesh(sphere, 8));
+    let worstDot = 1;
+    for (let v = 0; v < sphere.normals.length; v += 3) {
+      let dot = 0;
+      for (let k = 0; k < 3; k++) dot += out.normals[v + k]! * sphere.normals[v + k]!;
+      worstDot = Math.min(worstDot, dot);
+    }
+    expect(worstDot).toBeGreaterThan(0.99999);
   });
 
   it("keeps an empty mesh empty and rejects damaged bytes with a reason", () => {

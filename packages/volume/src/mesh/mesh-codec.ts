@@ -10,8 +10,11 @@
 //   16 f64 isovalue      24 f32[3] box min 36 f32[3] box max   48 u32 index bytes
 //   52 u16[3 * vertices] positions, then i16[2 * vertices] normals (if any), then the index varints.
 import type { IsosurfaceMesh } from "../marching-cubes/mesh-builder.ts";
+import { MeshFormatError, meshBounds, octDecodeInto, octEncode, readMeshHeader } from "./mesh-parts.ts";
 
-const MAGIC = 0x314d5656; // "VVM1" little-endian
+export { MeshFormatError } from "./mesh-parts.ts";
+
+const MAGIC = 0x314d5656; // "VVM1" little-endian (readMeshHeader checks it as text)
 const HEADER = 52;
 
 export interface EncodedMeshInfo {
@@ -24,29 +27,11 @@ export interface EncodedMeshInfo {
 
 export interface DecodedMesh extends IsosurfaceMesh, EncodedMeshInfo {}
 
-export class MeshFormatError extends Error {
-  override name = "MeshFormatError";
-}
-
-function bounds(p: Float32Array): { min: [number, number, number]; max: [number, number, number] } {
-  const min: [number, number, number] = [Infinity, Infinity, Infinity];
-  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i += 3) {
-    for (let k = 0; k < 3; k++) {
-      const v = p[i + k] as number;
-      if (v < min[k]!) min[k] = v;
-      if (v > max[k]!) max[k] = v;
-    }
-  }
-  if (p.length === 0) return { min: [0, 0, 0], max: [0, 0, 0] };
-  return { min, max };
-}
-
 export function encodeMesh(mesh: IsosurfaceMesh, isovalue: number): Uint8Array {
   const vertices = mesh.positions.length / 3;
   const triangles = mesh.indices.length / 3;
   const withNormals = mesh.normals.length === mesh.positions.length && vertices > 0;
-  const { min, max } = bounds(mesh.positions);
+  const { min, max } = meshBounds(mesh.positions);
   // Worst case 5 bytes per index.
   const varints = new Uint8Array(mesh.indices.length * 5);
   let n = 0;
@@ -98,30 +83,8 @@ export function encodeMesh(mesh: IsosurfaceMesh, isovalue: number): Uint8Array {
   return out;
 }
 
-function octEncode(x: number, y: number, z: number): [number, number] {
-  const l1 = Math.abs(x) + Math.abs(y) + Math.abs(z) || 1;
-  let u = x / l1;
-  let v = y / l1;
-  if (z < 0) {
-    const ou = u;
-    u = (1 - Math.abs(v)) * (ou >= 0 ? 1 : -1);
-    v = (1 - Math.abs(ou)) * (v >= 0 ? 1 : -1);
-  }
-  return [u, v];
-}
-
 export function readMeshInfo(bytes: Uint8Array): EncodedMeshInfo {
-  if (bytes.length < HEADER)
-    throw new MeshFormatError(`a VVM1 mesh needs a ${HEADER}-byte header, got ${bytes.length} bytes`);
-  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  if (view.getUint32(0, true) !== MAGIC) throw new MeshFormatError('not a VVM1 mesh (no "VVM1" magic)');
-  return {
-    vertices: view.getUint32(4, true),
-    triangles: view.getUint32(8, true),
-    isovalue: view.getFloat64(16, true),
-    boundsMin: [view.getFloat32(24, true), view.getFloat32(28, true), view.getFloat32(32, true)],
-    boundsMax: [view.getFloat32(36, true), view.getFloat32(40, true), view.getFloat32(44, true)],
-  };
+  return readMeshHeader(bytes, "VVM1", HEADER);
 }
 
 export function decodeMesh(bytes: Uint8Array): DecodedMesh {
@@ -140,18 +103,7 @@ export function decodeMesh(bytes: Uint8Array): DecodedMesh {
   const normals = new Float32Array(withNormals ? vertices * 3 : 0);
   if (withNormals) {
     for (let v = 0; v < vertices; v++, at += 4) {
-      let x = view.getInt16(at, true) / 32767;
-      let y = view.getInt16(at + 2, true) / 32767;
-      const z = 1 - Math.abs(x) - Math.abs(y);
-      if (z < 0) {
-        const ox = x;
-        x = (1 - Math.abs(y)) * (ox >= 0 ? 1 : -1);
-        y = (1 - Math.abs(ox)) * (y >= 0 ? 1 : -1);
-      }
-      const len = Math.sqrt(x * x + y * y + z * z) || 1;
-      normals[3 * v] = x / len;
-      normals[3 * v + 1] = y / len;
-      normals[3 * v + 2] = z / len;
+      octDecodeInto(view.getInt16(at, true) / 32767, view.getInt16(at + 2, true) / 32767, normals, 3 * v);
     }
   }
   const indices = new Uint32Array(triangles * 3);
