@@ -164,9 +164,17 @@ export function datasetRenderParams(entry: DatasetEntry, variable?: string): Ren
   const v = datasetVariable(entry, variable);
   if (!v) throw new RangeError(`data set "${entry.id}" has no variable "${variable ?? entry.defaultVariable}"`);
   const d = datasetDefaults(entry, v.id);
+  return renderParamsFromDefaults(entry.variables.length > 1 ? { id: entry.id, variable: v.id } : { id: entry.id }, d);
+}
+
+/** Complete RenderParams for `dataset` from its defaults: nothing cut away, no axes. */
+export function renderParamsFromDefaults(
+  dataset: RenderParams["dataset"],
+  d: Pick<RenderParams, "transferFunction" | "samplingRate" | "lighting" | "view" | "isovalue" | "background">,
+): RenderParams {
   return {
     schemaVersion: RENDER_PARAMS_VERSION,
-    dataset: entry.variables.length > 1 ? { id: entry.id, variable: v.id } : { id: entry.id },
+    dataset,
     transferFunction: d.transferFunction,
     samplingRate: d.samplingRate,
     lighting: d.lighting,

@@ -289,6 +289,7 @@ export {
   VoxelTypeSchema,
   datasetDefaults,
   datasetRenderParams,
+  renderParamsFromDefaults,
   datasetVariable,
 } from "./dataset-manifest.ts";
 export type {

@@ -1,7 +1,7 @@
 // The study store's DatasetDeps for local volumes (ids "local:<sha>"), answered from the pipeline worker's
 // session and IndexedDB instead of the server, and the routing deps that send local ids here and everything else to
 // httpDatasetDeps, so the dataset slice's ordering and cancellation rules apply to both unchanged.
-import { RENDER_PARAMS_VERSION, type DatasetView, type RenderParams } from "@volumevisual/quiz-schema";
+import { renderParamsFromDefaults, type DatasetView, type RenderParams } from "@volumevisual/quiz-schema";
 import type { Volume } from "@volumevisual/volume";
 import type { DatasetDeps } from "../data/dataset-deps.ts";
 import {
@@ -111,19 +111,7 @@ export class LocalVolumes {
 const datasetOf = (url: string) => url.split("/")[0]!;
 
 export function localRenderParams(view: DatasetView): RenderParams {
-  const d = view.variables[0]!.defaults;
-  return {
-    schemaVersion: RENDER_PARAMS_VERSION,
-    dataset: { id: view.id },
-    transferFunction: d.transferFunction,
-    samplingRate: d.samplingRate,
-    lighting: d.lighting,
-    cutting: { x: [0, 1], y: [0, 1], z: [0, 1] },
-    view: d.view,
-    isovalue: d.isovalue,
-    axes: false,
-    background: d.background,
-  };
+  return renderParamsFromDefaults({ id: view.id }, view.variables[0]!.defaults);
 }
 
 /** Deps for local ids only (the catalogue is the server's). */
