@@ -225,10 +225,11 @@ describe("sharing a volume to a course", () => {
     const db = server.ctx.db();
     const row = await db.courseVolume.findUniqueOrThrow({ where: { id: created.id! } });
     const almost = new Date(row.createdAt.getTime() + UNFINISHED_UPLOAD_MS - 60_000);
-    expect(await sweepUnfinishedUploads(db, service, almost)).toEqual([]);
+    // Other tests of this file leave uploads of their own behind them, older than this one: only this one is followed.
+    expect(await sweepUnfinishedUploads(db, service, almost)).not.toContain(created.id);
     expect(existsSync(join(service.uploadsDir, created.id!))).toBe(true);
     const later = new Date(row.createdAt.getTime() + UNFINISHED_UPLOAD_MS + 60_000);
-    expect(await sweepUnfinishedUploads(db, service, later)).toEqual([created.id]);
+    expect(await sweepUnfinishedUploads(db, service, later)).toContain(created.id);
     expect(await db.courseVolume.findUnique({ where: { id: created.id! } })).toBeNull();
     expect(readdirSync(service.uploadsDir)).toEqual([]);
     expect((await uploadOffset(server, course.instructor, created.url!)).status).toBe(404);

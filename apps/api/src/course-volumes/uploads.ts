@@ -5,6 +5,7 @@
 // request what defineRoute does for a route (session, cross-site check, role), and also keeps each upload to the
 // course that began it. routes/authz.int.test.ts covers these URLs for every kind of caller.
 import { AsyncLocalStorage } from "node:async_hooks";
+import { mkdirSync } from "node:fs";
 import { rm } from "node:fs/promises";
 import { join } from "node:path";
 import { FileStore } from "@tus/file-store";
@@ -44,6 +45,9 @@ const tusError = (status: number, code: string, message: string) => new TusReply
 export function mountVolumeUploads(ctx: AppContext, router: Router, service: CourseVolumeService): void {
   const caller = new AsyncLocalStorage<Auth>();
   const db = () => ctx.db();
+  // FileStore's constructor makes its folder asynchronously and throws from a callback when that fails (a server
+  // whose DATA_DIR is removed while it starts): made here first, synchronously, it has nothing left to make.
+  mkdirSync(service.uploadsDir, { recursive: true });
   const tus = new Server({
     path: `/api${UPLOADS_PATH}`,
     datastore: new FileStore({ directory: service.uploadsDir }),
@@ -142,12 +146,13 @@ export function mountVolumeUploads(ctx: AppContext, router: Router, service: Cou
           );
       }
       req.url = req.originalUrl;
+      // An abandoned upload gives its share of the quota back before the reply goes (tus replies before it returns,
+      // so a listing right after the reply would still count it); its files go after, or with the sweep of files
+      // no row names.
+      const abandoned = req.method === "DELETE" && typeof id === "string" ? id : null;
+      if (abandoned) await db().courseVolume.deleteMany({ where: { id: abandoned, state: "uploading" } });
       await caller.run(auth, () => tus.handle(req, res));
-      // An abandoned upload gives its share of the quota back at once.
-      if (req.method === "DELETE" && typeof id === "string" && res.statusCode === 204) {
-        await db().courseVolume.deleteMany({ where: { id, state: "uploading" } });
-        await removeVolumeFiles(service, id);
-      }
+      if (abandoned) await removeVolumeFiles(service, abandoned);
     } catch (err) {
       next(err);
     }
