@@ -25,8 +25,8 @@ mkdirSync(reportDir, { recursive: true });
 
 const stages = [];
 const began = Date.now();
-function record(name, passed, failed, ms, note = "") {
-  stages.push({ name, passed, failed, ms, note });
+function record(name, passed, failed, ms, note = "", failures = []) {
+  stages.push({ name, passed, failed, ms, note, failures });
   const mark = failed > 0 ? "FAIL" : "ok";
   console.log(
     `\n[test] ${mark} ${name}: ${passed} passed, ${failed} failed (${(ms / 1000).toFixed(1)} s)${note ? ` ${note}` : ""}\n`,
@@ -37,8 +37,8 @@ async function stage(name, fn) {
   console.log(`\n[test] ── ${name} ──`);
   const started = Date.now();
   try {
-    const { passed, failed, note } = await fn();
-    record(name, passed, failed, Date.now() - started, note);
+    const { passed, failed, note, failures } = await fn();
+    record(name, passed, failed, Date.now() - started, note, failures);
   } catch (err) {
     record(name, 0, 1, Date.now() - started, `(${err instanceof Error ? err.message : String(err)})`);
   }
@@ -54,6 +54,42 @@ function freePort() {
   });
 }
 const exitToCounts = (code) => (code === 0 ? { passed: 1, failed: 0 } : { passed: 0, failed: 1 });
+// The first line of an error, without colour codes: enough to name what broke in the summary, which is the part
+// of a long log that a CI page shows.
+const firstLine = (text) =>
+  String(text ?? "")
+    .replace(new RegExp(`${String.fromCharCode(27)}\\[[0-9;]*m`, "g"), "")
+    .split("\n")
+    .find((line) => line.trim())
+    ?.trim()
+    .slice(0, 300) ?? "";
+function vitestFailures(report) {
+  const failures = [];
+  for (const file of report.testResults ?? []) {
+    const where = file.name.startsWith(repoRoot) ? file.name.slice(repoRoot.length + 1) : file.name;
+    const failedTests = (file.assertionResults ?? []).filter((t) => t.status === "failed");
+    for (const t of failedTests) failures.push(`${where} › ${t.fullName}: ${firstLine(t.failureMessages?.[0])}`);
+    if (file.status === "failed" && failedTests.length === 0) failures.push(`${where}: ${firstLine(file.message)}`);
+  }
+  return failures;
+}
+function playwrightFailures(report) {
+  const failures = [];
+  const walk = (suite, titles) => {
+    for (const spec of suite.specs ?? []) {
+      for (const test of spec.tests ?? []) {
+        if (test.status === "expected" || test.status === "skipped") continue;
+        const error = test.results?.find((r) => r.error)?.error;
+        failures.push(
+          `${spec.file} › ${[...titles, spec.title].join(" › ")} (${test.status}): ${firstLine(error?.message)}`,
+        );
+      }
+    }
+    for (const child of suite.suites ?? []) walk(child, suite.file === child.file ? [...titles, child.title] : []);
+  };
+  for (const suite of report.suites ?? []) walk(suite, []);
+  return failures;
+}
 function readJson(path) {
   try {
     return JSON.parse(readFileSync(path, "utf8"));
@@ -115,7 +151,7 @@ async function vitest(project) {
   if (!report) return { passed: 0, failed: 1, note: `(vitest exited ${code} without a report)` };
   const failed = report.numFailedTests + (code !== 0 && report.numFailedTests === 0 ? 1 : 0);
   const note = report.numPendingTests ? `(${report.numPendingTests} skipped)` : "";
-  return { passed: report.numPassedTests, failed, note };
+  return { passed: report.numPassedTests, failed, note, failures: vitestFailures(report) };
 }
 await stage("unit", () => vitest("unit"));
 await stage("integration", () => vitest("integration"));
@@ -131,7 +167,12 @@ await stage("e2e", async () => {
   if (!report?.stats) return { passed: 0, failed: 1, note: `(playwright exited ${code} without a report)` };
   const { expected, unexpected, flaky, skipped } = report.stats;
   const failed = unexpected + flaky + (code !== 0 && unexpected + flaky === 0 ? 1 : 0);
-  return { passed: expected, failed, note: skipped ? `(${skipped} skipped)` : "" };
+  return {
+    passed: expected,
+    failed,
+    note: skipped ? `(${skipped} skipped)` : "",
+    failures: playwrightFailures(report),
+  };
 });
 
 await database?.drop().catch((err) => console.error(`[test] could not drop ${database.name}: ${err.message}`));
@@ -145,5 +186,7 @@ for (const s of stages) {
   );
 }
 console.log(`  total time ${((Date.now() - began) / 1000).toFixed(0)} s`);
+const failures = stages.flatMap((s) => (s.failures ?? []).map((f) => `  ${s.name}: ${f}`));
+if (failures.length) console.log(`\n[test] what failed\n${failures.slice(0, 40).join("\n")}`);
 console.log(`\n${passed} passed, ${failed} failed`);
 process.exit(failed > 0 ? 1 : 0);
