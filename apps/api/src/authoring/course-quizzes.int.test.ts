@@ -97,8 +97,12 @@ describe("creating course quizzes", () => {
       placements: 0,
       draftUpdatedAt: d.body.draftUpdatedAt,
     });
-    expect(list.body.shipped.map((s) => s.id)).toEqual([PAPER_QUIZ]);
-    expect(list.body.shipped[0]!.questionCount).toBe(paperQuestionCount);
+    // Other test files of the shared database install quizzes of their own beside the paper's, so this names the
+    // paper's and the one course quiz that must never be among the shipped ones.
+    const shipped = list.body.shipped.map((s) => s.id);
+    expect(shipped).toContain(PAPER_QUIZ);
+    expect(shipped).not.toContain(made.body.id);
+    expect(list.body.shipped.find((s) => s.id === PAPER_QUIZ)!.questionCount).toBe(paperQuestionCount);
     // Another course's instructor does not see it.
     const other = await y.instructor.call<CourseQuizList>("GET", "/api/authoring/quizzes");
     expect(other.body.quizzes.map((q) => q.id)).not.toContain(made.body.id);
@@ -360,7 +364,10 @@ describe("where course quizzes are offered", () => {
     expect(choices).toContain(PAPER_QUIZ);
     expect(choices).not.toContain(unpublished);
     expect(choices).not.toContain(theirs);
-    expect((await quizChoices(db, null)).map((c) => c.id)).toEqual([PAPER_QUIZ]);
+    // Without a course: installed quizzes only (other test files install some beside the paper's), no course's.
+    const outside = (await quizChoices(db, null)).map((c) => c.id);
+    expect(outside).toContain(PAPER_QUIZ);
+    expect(outside.filter((id) => [published, unpublished, theirs].includes(id))).toEqual([]);
 
     const api = await instructor.call<{ quizzes: { id: string }[] }>("GET", "/api/quizzes");
     const ids = api.body.quizzes.map((q) => q.id);

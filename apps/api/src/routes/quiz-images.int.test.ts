@@ -83,11 +83,12 @@ describe("quiz images", () => {
       "q21/figure:second",
     ]);
     const done = paperPrepared;
-    expect([done["why"], done["images"], done["rendered"], done["present"], done["failed"]]).toEqual([
+    // The integration tests share one database, so another installed quiz file (a test's) may come before the
+    // paper's in the start-up pass and render an image of the same content first: that image is then present.
+    expect([done["why"], done["images"], Number(done["rendered"]) + Number(done["present"]), done["failed"]]).toEqual([
       "installed",
       12,
       12,
-      0,
       0,
     ]);
     for (const { questionId, spec } of images) {
@@ -106,7 +107,10 @@ describe("quiz images", () => {
       expect((await get(student, path, { "if-none-match": etag })).status).toBe(304);
     }
     // Every render was one made ahead; no request rendered anything.
-    expect(renderedLogs(versionId).map((l) => l["ahead"])).toEqual(images.map(() => true));
+    const rendered = renderedLogs(versionId);
+    expect(rendered.map((l) => l["ahead"])).toEqual(rendered.map(() => true));
+    expect(rendered.length).toBe(done["rendered"]);
+    expect(server.logs.filter((l) => l["msg"] === "quiz image rendered" && l["ahead"] === false)).toEqual([]);
     const q10 = imageHash(images[1]!.spec, 128);
     expect(existsSync(join(dataDir, "quiz-images", q10.slice(0, 2), `${q10}.png`))).toBe(true);
   });
