@@ -119,9 +119,9 @@ async function makeClass(): Promise<{ placementId: string; cookie: string }> {
                 criteria: [],
                 feedback: "",
                 answerVersion: 1,
-                gradedById: null,
+                gradedById: ta.userId,
               },
-              { source: "staff", reason: "bench" },
+              { source: "staff", byUserId: ta.userId, reason: "bench" },
             );
           } else if (q.kind === "parameter-task") {
             const criteria = q.rubric.criteria.map((c) => ({

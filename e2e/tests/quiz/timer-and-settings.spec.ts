@@ -159,6 +159,10 @@ test("settings from the page take effect; after release the student sees scores 
     await q1.getByLabel("Q1: feedback for the student").fill("Good on DVR; name two drawbacks of isosurfaces.");
     await q1.getByRole("button", { name: "Save score" }).click();
     await expect(q1.getByRole("status")).toHaveText("Saved: 60 of 100 points.");
+    // The score card names who scored it, never "staff".
+    await expect(instructor.page.locator('[data-question="q1"] [data-score-status]')).toHaveText(
+      `60 / 100 (by ${instructor.name})`,
+    );
     const row = attempts.getByRole("row", { name: new RegExp(`^${student.name}`) });
     await expect(row).toContainText("Graded, not released");
 

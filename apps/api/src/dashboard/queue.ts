@@ -213,7 +213,9 @@ export async function acceptScore(
         criteria: parseCriteria(s.criteria),
         feedback: s.feedback,
         answerVersion: s.answerVersion,
-        gradedById: s.gradedById,
+        // A person's score stored without its author (before writeScore required one) is now this person's: they
+        // kept it.
+        gradedById: s.gradedById ?? (s.source === "staff" ? auth.userId : null),
         images: parseStoredImages(s.images),
         adjustment: s.adjustment,
         reviewedById: auth.userId,

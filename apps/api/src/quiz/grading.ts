@@ -36,6 +36,7 @@ export interface ScoreWrite {
   criteria: CriterionResult[];
   feedback: string;
   answerVersion: number | null;
+  /** The person who gave a `staff` score (required for one); null for the grader and the submit. */
   gradedById: string | null;
   /** The grader's images; left out, the stored ones stay. */
   images?: StoredImages | null;
@@ -65,6 +66,10 @@ export async function writeScore(
   next: ScoreWrite,
   note: ScoreChangeNote,
 ): Promise<void> {
+  // A person's score always names that person: the score cards and the history show who gave it, and a staff
+  // score without its author would read as anyone's (grader-state.ts scoreSummary).
+  if (next.source === "staff" && !next.gradedById)
+    throw new Error(`a person's score of ${key.questionId} must name its author (gradedById)`);
   const where = { attemptId_questionId: { attemptId: key.attemptId, questionId: key.questionId } };
   const before = await tx.questionScore.findUnique({ where, select: { status: true, points: true } });
   const { images, reviewedById, ...rest } = next;

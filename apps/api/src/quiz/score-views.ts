@@ -87,10 +87,32 @@ export const jobColumns = {
   finishedAt: true,
 } as const;
 
+/**
+ * Who gave each question's score, by question id: the stored author, else, for a person's score stored without
+ * one (written before quiz/grading.ts writeScore required it), the person of its latest change in the history.
+ */
+async function staffAuthors(
+  db: Db | Tx,
+  attemptId: string,
+  rows: readonly { questionId: string; source: string | null; gradedById: string | null }[],
+): Promise<Map<string, string>> {
+  const authors = new Map(rows.flatMap((r) => (r.gradedById ? [[r.questionId, r.gradedById] as const] : [])));
+  const unnamed = rows.filter((r) => r.source === "staff" && !r.gradedById).map((r) => r.questionId);
+  if (unnamed.length === 0) return authors;
+  const changes = await db.scoreChange.findMany({
+    where: { attemptId, questionId: { in: unnamed }, source: "staff", byUserId: { not: null } },
+    orderBy: [{ at: "asc" }, { id: "asc" }],
+    select: { questionId: true, byUserId: true },
+  });
+  for (const c of changes) if (c.byUserId) authors.set(c.questionId, c.byUserId);
+  return authors;
+}
+
 /** Every question score of an attempt, with the graders' names, images and the grader's latest job per question. */
 export async function scoresOf(db: Db | Tx, attemptId: string): Promise<QuestionScore[]> {
   const rows = await db.questionScore.findMany({ where: { attemptId }, orderBy: { questionId: "asc" } });
-  const graderIds = [...new Set(rows.flatMap((r) => (r.gradedById ? [r.gradedById] : [])))];
+  const authors = await staffAuthors(db, attemptId, rows);
+  const graderIds = [...new Set(authors.values())];
   const graders = new Map(
     (await db.user.findMany({ where: { id: { in: graderIds } }, select: { id: true, displayName: true } })).map((u) => [
       u.id,
@@ -114,7 +136,7 @@ export async function scoresOf(db: Db | Tx, attemptId: string): Promise<Question
       answerVersion: s.answerVersion,
       criteria: parseCriteria(s.criteria),
       feedback: s.feedback,
-      gradedBy: s.gradedById ? (graders.get(s.gradedById) ?? null) : null,
+      gradedBy: graders.get(authors.get(s.questionId) ?? "") ?? null,
       gradedAt: s.gradedAt ? s.gradedAt.toISOString() : null,
       images: imagesView(attemptId, s.questionId, s.images),
       job: job ? jobView(job) : null,

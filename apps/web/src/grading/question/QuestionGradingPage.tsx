@@ -16,6 +16,7 @@ import { navigate, useLocation } from "../../router/router.tsx";
 import { GradedImagesView } from "../../quiz/results/GradedImagesView.tsx";
 import { QuizText } from "../../quiz/text/QuizText.tsx";
 import { AnswerRevisionSlider } from "../revisions/index.ts";
+import { scoredBy } from "../../placements/attempt/grader-state.ts";
 import { acceptAnswer, fetchAnswer, fetchQueue, scoreAnswer, scoreGroup } from "./grading-api.ts";
 import { gradingKey, shortcutList } from "./grading-keys.ts";
 import { GroupsPanel } from "./GroupsPanel.tsx";
@@ -374,7 +375,7 @@ export default function QuestionGradingPage({ placementId, questionId }: { place
                       ? "Waiting for the grader."
                       : shownAnswer.score.status === "needs_review"
                         ? "A criterion waits for a person."
-                        : `${shownAnswer.score.points} of ${shownAnswer.score.maxPoints} points (${shownAnswer.score.source === "staff" ? "a person" : shownAnswer.score.source === "grader" ? "the grader" : "at submit"})`}
+                        : `${shownAnswer.score.points} of ${shownAnswer.score.maxPoints} points (${scoredBy(shownAnswer.score)})`}
                   {shownAnswer.reviewed ? "; reviewed" : "; not reviewed yet"}
                   {item?.groupId ? "; in a group of identical answers" : ""}
                 </p>

@@ -1,6 +1,6 @@
 import type { GradingJobView, QuestionScore } from "@volumevisual/quiz-schema";
 import { describe, expect, it } from "vitest";
-import { graderBusy, graderState, joinWords, scoreSummary } from "./grader-state.ts";
+import { graderBusy, graderState, joinWords, scoreSummary, scoredBy } from "./grader-state.ts";
 
 const job = (patch: Partial<GradingJobView> = {}): GradingJobView => ({
   id: "00000000-0000-4000-8000-0000000000aa",
@@ -93,6 +93,26 @@ describe("the grader's state in words", () => {
     expect(scoreSummary(s)).toBe("80 / 100 (by Ada)");
   });
 
+  it("never calls a person's score staff's: it names the person, or says a person gave it", () => {
+    const ada = { id: "00000000-0000-4000-8000-0000000000bb", displayName: "Ada" };
+    const byAda = score({ status: "graded", points: 80, source: "staff", gradedBy: ada, job: null });
+    expect([scoredBy(byAda), scoreSummary(byAda), graderState(byAda)?.text]).toEqual([
+      "by Ada",
+      "80 / 100 (by Ada)",
+      "Scored by Ada",
+    ]);
+    // Only a score stored before every person's score named its author has none, nor a name in its history.
+    const unknown = score({ status: "graded", points: 80, source: "staff", gradedBy: null, job: null });
+    expect([scoreSummary(unknown), graderState(unknown)?.text]).toEqual([
+      "80 / 100 (by a person)",
+      "Scored by a person",
+    ]);
+    const unnamed = score({ status: "graded", points: 80, source: "staff", gradedBy: { ...ada, displayName: "" } });
+    expect(scoreSummary(unnamed)).toBe("80 / 100 (by a person)");
+    expect(scoredBy({ source: "grader", gradedBy: null })).toBe("by the grader");
+    expect(scoredBy({ source: "auto", gradedBy: null })).toBe("at submit");
+  });
+
   it("has nothing to say for questions the grader does not grade", () => {
     expect(graderState(score({ job: null }))).toBeNull();
     expect(graderState(undefined)).toBeNull();
@@ -105,9 +125,11 @@ describe("the grader's state in words", () => {
     expect(scoreSummary(score({ job: job({ state: "failed" }) }))).toBe("Grading failed");
     expect(scoreSummary(score({ job: null }))).toBe("Waiting for grading");
     expect(scoreSummary(score({ status: "graded", source: "grader", points: 72.5 }))).toBe(
-      "72.5 / 100 (automatic grader)",
+      "72.5 / 100 (by the grader)",
     );
-    expect(scoreSummary(score({ status: "graded", source: "auto", points: 100, job: null }))).toBe("100 / 100 (auto)");
+    expect(scoreSummary(score({ status: "graded", source: "auto", points: 100, job: null }))).toBe(
+      "100 / 100 (at submit)",
+    );
   });
 
   it("joins words as a sentence does", () => {

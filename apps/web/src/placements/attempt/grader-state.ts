@@ -18,6 +18,24 @@ export function joinWords(words: readonly string[]): string {
   return `${words.slice(0, -1).join(", ")} and ${words[words.length - 1]}`;
 }
 
+/**
+ * Who gave a final score, in words: "by Ada" for a person (named by the API, quiz/score-views.ts), "by the grader"
+ * for the automatic grader, "at submit" for choice scoring; "by a person" only for a person's score whose author
+ * the server no longer knows.
+ */
+export function scoredBy(score: Pick<QuestionScore, "source" | "gradedBy">): string {
+  switch (score.source) {
+    case "staff":
+      return score.gradedBy?.displayName ? `by ${score.gradedBy.displayName}` : "by a person";
+    case "grader":
+      return "by the grader";
+    case "auto":
+      return "at submit";
+    case null:
+      return "";
+  }
+}
+
 /** Whether the grader is still at work on this answer (the attempt's view is then refreshed). */
 export const graderBusy = (score: QuestionScore | undefined): boolean =>
   score?.job?.state === "queued" || score?.job?.state === "running";
@@ -27,10 +45,10 @@ export function graderState(score: QuestionScore | undefined): GraderState | nul
   if (!score) return null;
   const job = score.job;
   if (score.source === "staff" && score.status === "graded") {
-    const who = score.gradedBy?.displayName ?? "staff";
+    const by = scoredBy(score);
     return {
       kind: "person",
-      text: `Scored by ${who}`,
+      text: `Scored ${by}`,
       detail: job ? "A person's score stands over the automatic grader's." : "",
     };
   }
@@ -71,12 +89,7 @@ export function scoreSummary(score: QuestionScore | undefined): string {
   const of = score.points === null ? null : `${points(score.points)} / ${points(score.maxPoints)}`;
   switch (score.status) {
     case "graded": {
-      const by =
-        score.source === "staff"
-          ? `by ${score.gradedBy?.displayName ?? "staff"}`
-          : score.source === "grader"
-            ? "automatic grader"
-            : (score.source ?? "");
+      const by = scoredBy(score);
       return `${of ?? "—"}${by ? ` (${by})` : ""}`;
     }
     case "needs_review":
