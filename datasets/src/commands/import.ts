@@ -1,14 +1,13 @@
 // `npm run datasets -- import FILE [--dims X,Y,Z --type T --endian E --spacing SX,SY,SZ] [--id ID]`: reads any
-// volume file and reports what it holds; with --id it also adds the file to the catalogue (datasets/volumes and
-// datasets/catalogue/<id>.json), ready for `build`.
+// volume file, or a zip of the files of one volume (import-source.ts), and reports what it holds; with --id it
+// also adds the volume to the catalogue (datasets/volumes and datasets/catalogue/<id>.json), ready for `build`.
 import { parseArgs } from "node:util";
-import { detectFormat, histogram, moments } from "@volumevisual/volume";
-import { importVolumeFile } from "@volumevisual/volume/node";
-import { readFile } from "node:fs/promises";
+import { histogram, moments } from "@volumevisual/volume";
 import { DatasetIdSchema } from "@volumevisual/quiz-schema";
 import { importOptions, importOptionSpecs, UsageError } from "../cli/args.ts";
 import { formatBytes, formatCount, formatTable } from "../cli/table.ts";
 import { shipVolume } from "../authoring/ship.ts";
+import { readImportSource } from "./import-source.ts";
 import { cataloguePaths } from "../paths.ts";
 
 export const importUsage =
@@ -48,10 +47,8 @@ export async function importCommand(argv: string[]): Promise<void> {
   if (values.domain !== undefined && values.domain !== "medical" && values.domain !== "scientific")
     throw new UsageError(`--domain must be medical or scientific, got "${values.domain}"`);
   const started = performance.now();
-  const volume = await importVolumeFile(file, importOptions(values));
+  const { volume, format, notes } = await readImportSource(file, importOptions(values));
   const ms = performance.now() - started;
-  const bytes = await readFile(file);
-  const format = detectFormat(new Uint8Array(bytes.buffer, bytes.byteOffset, Math.min(bytes.length, 4096)), file);
   const { mean, std } = moments(volume);
   const h = histogram(volume, 256);
   process.stdout.write(
@@ -71,7 +68,8 @@ export async function importCommand(argv: string[]): Promise<void> {
         ],
       ],
     ) +
-      `\nhistogram (log)  ${sparkline(h.counts)}\n${formatCount(volume.data.length)} voxels${h.nonFinite ? `, ${formatCount(h.nonFinite)} not finite` : ""}\n`,
+      `\nhistogram (log)  ${sparkline(h.counts)}\n${formatCount(volume.data.length)} voxels${h.nonFinite ? `, ${formatCount(h.nonFinite)} not finite` : ""}\n` +
+      notes.map((n) => `note: ${n}\n`).join(""),
   );
   if (values.id === undefined) return;
   const shipped = await shipVolume(cataloguePaths(values.root ? { root: values.root } : {}), {

@@ -1,6 +1,7 @@
 // An instructor shares a volume to the course from the study page (a resumable upload, checked by the catalogue's
 // importer on the server); a student of the course opens it from the data set menu and both panels draw it; a
-// student of another course (launched from an LMS) finds it neither listed nor at any of its URLs.
+// student of another course (launched from an LMS) finds it neither listed nor at any of its URLs; a DICOM series
+// shared as a folder (several files, packed into one zip in the browser) is accepted and listed with its grid.
 import { resolve } from "node:path";
 import type { Browser } from "@playwright/test";
 import { expect, test } from "../../fixtures.ts";
@@ -8,6 +9,7 @@ import { classroom, quizLink, type Classroom } from "../lti/lms.ts";
 import { bothPanels, coverage, skipTour, waitReady } from "./study-page.ts";
 
 const FIXTURE = resolve(import.meta.dirname, "../../fixtures/local-volume.nrrd");
+const SERIES = resolve(import.meta.dirname, "../../fixtures/dicom-series");
 const TITLE = "Shared phantom";
 
 test.describe.configure({ mode: "serial" });
@@ -34,7 +36,7 @@ test("an instructor shares a volume; a student of the course opens it from the d
   await instructor.page.goto("/study/nucleon");
   const panel = instructor.page.locator(".vv-share-volume");
   await panel.getByText("Share a volume with the course").click();
-  await panel.getByLabel("Volume file").setInputFiles(FIXTURE);
+  await panel.getByLabel("Volume files").setInputFiles(FIXTURE);
   await panel.getByLabel("Title").fill(TITLE);
   await panel.getByLabel("Description for students").fill("A 48³ phantom for the course.");
   await panel.getByRole("button", { name: "Share", exact: true }).click();
@@ -90,4 +92,23 @@ test("a student of another course cannot reach it", async ({ page, baseURL }) =>
   for (const path of ["", "/variables/value/volume", "/variables/value/stats.json", "/variables/value/meshes/0"])
     statuses.push((await api.get(`/api/datasets/${sharedId}${path}`)).status());
   expect(statuses).toEqual([404, 404, 404, 404]);
+});
+
+test("an instructor shares a DICOM series folder, which is listed with its grid", async ({ browser }) => {
+  test.setTimeout(60_000);
+  const instructor = await signedIn(browser, `Series Sharer ${Date.now()}`, "instructor");
+  await instructor.page.goto("/study/nucleon");
+  const panel = instructor.page.locator(".vv-share-volume");
+  await panel.getByText("Share a volume with the course").click();
+  await panel.getByLabel("Or a folder (a DICOM series)").setInputFiles(SERIES);
+  await expect(panel.getByText("12 files chosen")).toBeVisible();
+  // The title comes from the folder's name.
+  await expect(panel.getByLabel("Title")).toHaveValue("dicom-series");
+  await panel.getByRole("button", { name: "Share", exact: true }).click();
+  await expect(panel.getByRole("status").getByRole("link", { name: "open dicom-series" })).toBeVisible({
+    timeout: 40_000,
+  });
+  const row = panel.getByRole("listitem").filter({ hasText: "dicom-series" });
+  await expect(row).toContainText("32×32×12 int16");
+  await instructor.context.close();
 });

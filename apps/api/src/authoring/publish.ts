@@ -1,7 +1,8 @@
-// Publishing a course quiz: the draft, valid and with its parameter tasks tested (publish-checks.ts), becomes the
-// next immutable QuizVersion, and the quiz's currentHash points at it, so new attempts get it while running ones
-// keep the version they reference (Attempt.quizVersionId). The hash is the one quiz files get (load-yaml.ts
-// quizHash), so a version is identified by its content however it was made.
+// Publishing a course quiz: the draft, valid, on the course's own data sets (publish-datasets.ts) and with its
+// parameter tasks tested (publish-checks.ts), becomes the next immutable QuizVersion, and the quiz's currentHash
+// points at it, so new attempts get it while running ones keep the version they reference (Attempt.quizVersionId).
+// The hash is the one quiz files get (load-yaml.ts quizHash), so a version is identified by its content however it
+// was made.
 import { QUIZ_SCHEMA_VERSION, type PublishedVersion, type PublishRequest } from "@volumevisual/quiz-schema";
 import type { Auth } from "../auth/session.ts";
 import type { Db } from "../db/client.ts";
@@ -10,6 +11,7 @@ import { quizHash } from "../quiz/load-yaml.ts";
 import { courseQuizOr404 } from "./course-quizzes.ts";
 import { draftObject, ownedDraft, parseDraft } from "./draft.ts";
 import { publishBlockers } from "./publish-checks.ts";
+import { foreignVolumeIssues } from "./publish-datasets.ts";
 import { currentVersion } from "./versions.ts";
 
 export interface Published {
@@ -33,6 +35,13 @@ export async function publishCourseQuiz(
       { issues: parsed.issues },
     );
   const quiz = parsed.quiz;
+  const foreign = await foreignVolumeIssues(db, auth.courseId, quiz);
+  if (foreign.length > 0)
+    throw unprocessable(
+      `${foreign.length === 1 ? "A question uses a volume" : `${foreign.length} places use volumes`} not shared to this course; choose one of this course's data sets.`,
+      "dataset_not_in_course",
+      { issues: foreign },
+    );
   const hash = quizHash(quiz);
   if (hash === row.currentHash)
     throw conflict(

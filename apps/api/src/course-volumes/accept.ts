@@ -1,8 +1,9 @@
 // Accepting a finished upload: the file is given its own name (the importers detect the format from the name and
-// the first bytes), checked and put into catalogue form by the catalogue's own importer in a child process
-// (`npm run datasets -- import FILE --id ID`: the same code that adds a shipped volume, with suggested defaults,
-// and off the API's event loop), then copied into the storage, the entry last. A file the importer refuses is
-// answered with the importer's message and nothing of it is kept.
+// the first bytes; the several files of a DICOM series or a detached header arrive as one zip the browser packed,
+// which the importer unpacks), checked and put into catalogue form by the catalogue's own importer in a child
+// process (`npm run datasets -- import FILE --id ID`: the same code that adds a shipped volume, with suggested
+// defaults, and off the API's event loop), then copied into the storage, the entry last. A file the importer
+// refuses is answered with the importer's message and nothing of it is kept.
 import { spawn } from "node:child_process";
 import { createReadStream } from "node:fs";
 import { mkdir, readdir, readFile, rename, rm } from "node:fs/promises";
@@ -44,10 +45,14 @@ function runImport(file: string, root: string, id: string): Promise<{ code: numb
   });
 }
 
-/** The importer's own sentence ("NRRD: sizes 64 64 64 of uint8 need 262144 bytes, the file holds 1000"). */
-function importerMessage(stderr: string): string {
+/**
+ * The importer's own sentence ("NRRD: sizes 64 64 64 of uint8 need 262144 bytes, the file holds 1000"), with the
+ * server's staging folder taken out of any path it names (a lone .nhdr: "cannot read head.raw (no such file)").
+ */
+export function importerMessage(stderr: string, folder: string): string {
   const line = stderr.trim().split("\n").filter(Boolean).pop() ?? "";
-  return line.replace(/^datasets: /, "").trim() || "the file could not be read as a volume";
+  const text = line.replace(/^datasets: /, "").trim() || "the file could not be read as a volume";
+  return text.split(`${folder}${sep}`).join("").split(folder).join("");
 }
 
 async function filesUnder(dir: string): Promise<string[]> {
@@ -67,7 +72,7 @@ export async function acceptUpload(service: CourseVolumeService, req: AcceptRequ
     await rename(req.uploadPath, file);
     const root = join(stage, "root");
     const { code, stderr } = await runImport(file, root, req.id);
-    if (code !== 0) throw new VolumeRefusedError(importerMessage(stderr));
+    if (code !== 0) throw new VolumeRefusedError(importerMessage(stderr, join(stage, "upload")));
     const imported = JSON.parse(await readFile(join(root, "catalogue", `${req.id}.json`), "utf8")) as object;
     const entry = DatasetEntrySchema.parse({
       ...imported,

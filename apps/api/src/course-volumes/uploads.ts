@@ -60,7 +60,9 @@ export function mountVolumeUploads(ctx: AppContext, router: Router, service: Cou
       const auth = caller.getStore() as Auth;
       if (upload.size === undefined || upload.sizeIsDeferred)
         throw tusError(400, "length_required", "Say the file's length when the upload starts (Upload-Length).");
-      const meta = CourseVolumeUploadMetadataSchema.safeParse(upload.metadata ?? {});
+      // tus sends an empty value as a key alone, which the library reads as null: an empty description is "".
+      const fields = Object.entries(upload.metadata ?? {}).map(([k, v]) => [k, v ?? ""]);
+      const meta = CourseVolumeUploadMetadataSchema.safeParse(Object.fromEntries(fields));
       if (!meta.success) throw tusError(400, "invalid_request", describeZodError(meta.error, "metadata"));
       try {
         await reserveUpload(db(), service, {

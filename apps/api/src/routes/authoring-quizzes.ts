@@ -143,7 +143,8 @@ export function authoringQuizRoutes(ctx: AppContext): Router {
     summary: "Publish the draft as the next version",
     description:
       "201 with the new version; 200 when the draft equals an earlier version, which becomes current again. " +
-      "422 `draft_invalid` with `details.issues` (DraftIssue[]); 409 `rubric_unfair` with `details` " +
+      "422 `draft_invalid` with `details.issues` (DraftIssue[]); 422 `dataset_not_in_course` with `details.issues` " +
+      "where a question names a volume not shared to the quiz's course; 409 `rubric_unfair` with `details` " +
       "(PublishBlockers) unless `acceptUntestedOrUnfair`; 409 `nothing_changed` when the draft is the current version.",
     access: INSTRUCTOR,
     params: QuizParams,

@@ -385,6 +385,19 @@ describe("importDicomSeries errors", () => {
     expect(r.message).toBe('DICOM: "cut.dcm" is cut short (buffer overrun)');
   });
 
+  it("refuses a series with a slice left out, naming its neighbours, and keeps a slightly uneven one", () => {
+    const at = (zs: number[]) => zs.map((z) => ({ name: `z${z}.dcm`, bytes: slice({}, z) }));
+    expect(fail(at([0, 2, 6, 8]))).toEqual({
+      code: "truncated",
+      message:
+        'DICOM: a slice is missing between "z2.dcm" and "z6.dcm" (4.000 apart along the slice normal, the other slices 2.000): give the whole series',
+    });
+    expect(fail(at([0, 1, 4])).message).toContain("2 slices are missing between");
+    const uneven = readDicomSeries(at([0, 2, 4.04, 6]));
+    expect(uneven.volume.dims).toEqual([2, 2, 4]);
+    expect(uneven.notes).toContain("the slices are unevenly spaced (1.960 to 2.040): the mean 2.000 is used");
+  });
+
   it("refuses two slices at one position and a single-slice series", () => {
     expect(
       fail([

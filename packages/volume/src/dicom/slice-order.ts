@@ -86,6 +86,22 @@ export function orderPlanes(planes: Plane[]): OrderedPlanes {
         );
       steps.push(s);
     }
+    // A gap of about two or more of the closest spacing is a slice that was not given (a file left out of a
+    // copy or an upload), not an uneven protocol: the mean spacing would stretch the volume around it.
+    const closest = Math.min(...steps);
+    const gap = steps.findIndex((s) => s > 1.5 * closest);
+    if (gap >= 0) {
+      const a = sorted[gap] as { p: Plane; d: number };
+      const b = sorted[gap + 1] as { p: Plane; d: number };
+      const s = steps[gap] as number;
+      const missing = Math.max(1, Math.round(s / closest) - 1);
+      throw new VolumeError(
+        "truncated",
+        F,
+        `${missing === 1 ? "a slice is" : `${missing} slices are`} missing between ${label(a.p)} and ${label(b.p)} ` +
+          `(${s.toFixed(3)} apart along the slice normal, the other slices ${closest.toFixed(3)}): give the whole series`,
+      );
+    }
     let step: number;
     if (steps.length === 0) step = fallbackStep(first.file, notes);
     else {

@@ -1,5 +1,6 @@
-// The instructor's "Share a volume with the course" panel on the study page: a file, a title and a description,
-// then a resumable upload with its progress, Pause/Resume and Cancel; the server's reason when it refuses (the
+// The instructor's "Share a volume with the course" panel on the study page: a file (or the several files or the
+// folder of one volume, packed into one zip: pack-files.ts), a title and a description, then a resumable upload
+// with its progress, Pause/Resume and Cancel; the server's reason when it refuses (the
 // importer's message for a malformed file, the quota); and the course's shared volumes with their sizes and
 // Delete (refused, with the questions named, while a published question uses one). Shown to instructors only.
 import type { CourseVolume, CourseVolumeList } from "@volumevisual/quiz-schema";
@@ -7,6 +8,7 @@ import { useCallback, useEffect, useId, useRef, useState } from "react";
 import { studyPath } from "../../router/routes.ts";
 import { useSession } from "../../lib/session/session.ts";
 import { deleteCourseVolume, listCourseVolumes, shareVolume, type Share } from "./course-volumes-api.ts";
+import { missingPartner, uploadFileOf } from "./pack-files.ts";
 import "./course-volumes.css";
 
 export function formatSize(n: number): string {
@@ -17,6 +19,7 @@ export function formatSize(n: number): string {
 
 type Phase =
   | { kind: "idle" }
+  | { kind: "packing"; count: number }
   | { kind: "sending"; sent: number; total: number; paused: boolean; resumed: boolean }
   | { kind: "checking" }
   | { kind: "done"; volume: CourseVolume }
@@ -29,8 +32,8 @@ export function ShareVolumePanel() {
 }
 
 function SharePanel() {
-  const ids = { file: useId(), title: useId(), description: useId(), progress: useId() };
-  const [file, setFile] = useState<File | null>(null);
+  const ids = { file: useId(), folder: useId(), title: useId(), description: useId(), progress: useId() };
+  const [files, setFiles] = useState<File[]>([]);
   const [title, setTitle] = useState("");
   const [description, setDescription] = useState("");
   const [phase, setPhase] = useState<Phase>({ kind: "idle" });
@@ -47,8 +50,40 @@ function SharePanel() {
   }, []);
   useEffect(refresh, [refresh]);
 
-  const start = () => {
-    if (!file) return;
+  const left = list ? Math.max(0, list.quota.bytes - list.quota.usedBytes) : null;
+
+  const fileInput = useRef<HTMLInputElement>(null);
+  const folderInput = useRef<HTMLInputElement>(null);
+  const pick = (input: HTMLInputElement) => {
+    const picked = [...(input.files ?? [])];
+    // One choice at a time: the other picker lets go of what it showed.
+    for (const other of [fileInput.current, folderInput.current]) if (other && other !== input) other.value = "";
+    setFiles(picked);
+    setPhase({ kind: "idle" });
+    const first = picked[0];
+    if (!first || title) return;
+    const path = (first as File & { webkitRelativePath?: string }).webkitRelativePath ?? "";
+    const name = picked.length > 1 && path.includes("/") ? path.split("/")[0]! : first.name;
+    setTitle(name.replace(/\.(nii\.gz|[a-z0-9]+)$/i, "").slice(0, 80));
+  };
+
+  const start = async () => {
+    if (files.length === 0) return;
+    let file: File;
+    if (files.length > 1) setPhase({ kind: "packing", count: files.length });
+    try {
+      file = await uploadFileOf(files);
+    } catch (err) {
+      setPhase({ kind: "failed", message: err instanceof Error ? err.message : String(err) });
+      return;
+    }
+    if (left !== null && file.size > left) {
+      setPhase({
+        kind: "failed",
+        message: `The files pack to ${formatSize(file.size)}; the course has ${formatSize(left)} left. Delete a volume the course no longer uses, or share a smaller one.`,
+      });
+      return;
+    }
     setPhase({ kind: "sending", sent: 0, total: file.size, paused: false, resumed: false });
     const s = shareVolume({
       file,
@@ -66,7 +101,7 @@ function SharePanel() {
     s.done.then(
       (volume) => {
         setPhase({ kind: "done", volume });
-        setFile(null);
+        setFiles([]);
         setTitle("");
         setDescription("");
         refresh();
@@ -88,35 +123,56 @@ function SharePanel() {
     refresh();
   };
 
-  const busy = phase.kind === "sending" || phase.kind === "checking";
-  const left = list ? Math.max(0, list.quota.bytes - list.quota.usedBytes) : null;
+  const busy = phase.kind === "packing" || phase.kind === "sending" || phase.kind === "checking";
+  // Several files are packed (and deflated) first, so only a single file's size is known to be what is uploaded.
+  const file = files.length === 1 ? files[0]! : null;
   const tooLarge = file !== null && left !== null && file.size > left;
+  const partner = missingPartner(files);
   return (
     <details className="vv-share-volume">
       <summary>Share a volume with the course</summary>
       <p className="vv-share-volume__intro">
         Students of this course (and nobody else) can then open it from the data set menu, and you can use it in
-        placements and parameter tasks. NRRD, NIfTI, VTI, MetaImage (.mha) and legacy VTK files, one file each.
+        placements and parameter tasks. NRRD, NIfTI, VTI, MetaImage and legacy VTK files; a header with its data file
+        (.nhdr or .mhd with its .raw: choose both); the files or the folder of a DICOM series; or a zip of any of these.
+        Several files are packed into one zip before they are sent.
         {list && ` The course has ${formatSize(left ?? 0)} left of its ${formatSize(list.quota.bytes)}.`}
       </p>
       <form
         className="vv-share-volume__form"
         onSubmit={(e) => {
           e.preventDefault();
-          start();
+          void start();
         }}
       >
-        <label htmlFor={ids.file}>Volume file</label>
+        <label htmlFor={ids.file}>Volume files</label>
         <input
           id={ids.file}
+          ref={fileInput}
+          type="file"
+          multiple
+          disabled={busy}
+          onChange={(e) => pick(e.currentTarget)}
+        />
+        <label htmlFor={ids.folder}>Or a folder (a DICOM series)</label>
+        <input
+          id={ids.folder}
+          ref={folderInput}
           type="file"
           disabled={busy}
-          onChange={(e) => {
-            const f = e.currentTarget.files?.[0] ?? null;
-            setFile(f);
-            if (f && !title) setTitle(f.name.replace(/\.(nii\.gz|[a-z0-9]+)$/i, "").slice(0, 80));
-          }}
+          {...{ webkitdirectory: "", directory: "" }}
+          onChange={(e) => pick(e.currentTarget)}
         />
+        {files.length > 1 && (
+          <p className="vv-share-volume__picked">
+            {files.length} files chosen ({formatSize(files.reduce((n, f) => n + f.size, 0))}); they are sent as one zip.
+          </p>
+        )}
+        {partner && (
+          <p className="vv-notice vv-notice--error" role="alert">
+            {partner}
+          </p>
+        )}
         <label htmlFor={ids.title}>Title</label>
         <input
           id={ids.title}
@@ -142,7 +198,7 @@ function SharePanel() {
             course no longer uses, or share a smaller file.
           </p>
         )}
-        <button type="submit" className="vv-button" disabled={!file || !title.trim() || busy || tooLarge}>
+        <button type="submit" className="vv-button" disabled={files.length === 0 || !title.trim() || busy || tooLarge}>
           Share
         </button>
       </form>
@@ -174,6 +230,11 @@ function SharePanel() {
             Cancel
           </button>
         </div>
+      )}
+      {phase.kind === "packing" && (
+        <p role="status" className="vv-notice vv-notice--info">
+          Packing {phase.count} files into one zip…
+        </p>
       )}
       {phase.kind === "checking" && (
         <p role="status" className="vv-notice vv-notice--info">
