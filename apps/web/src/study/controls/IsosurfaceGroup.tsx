@@ -2,6 +2,7 @@
 // isosurfaces"): the Isovalue slider steps through the representatives chosen by the isosurface similarity map,
 // showing each value in data units, and the map itself as a small picture with the representatives marked on its
 // diagonal (click one to show it). While the server still prepares them, their progress shows instead.
+import { isLocalId } from "../local/local-process.ts";
 import { useStudy } from "../store/context.tsx";
 import { stageLabel } from "../store/load-state.ts";
 import { formatDataValue, formatPercent } from "../state/format.ts";
@@ -17,6 +18,7 @@ export function IsosurfaceGroup({ disabled }: { disabled?: boolean }) {
   const mesh = useStudy((s) => s.load.mesh);
   const setIsovalue = useStudy((s) => s.setIsovalue);
   const note = useStudy((s) => s.noteControl);
+  const where = useStudy((s) => (isLocalId(s.dataset?.id) ? "in this browser" : "on the server"));
   if (isovalue === undefined || !variable) return null;
 
   const reps = variable.build.state === "built" ? variable.build.representatives.map((r) => r.isovalue) : [];
@@ -68,7 +70,7 @@ export function IsosurfaceGroup({ disabled }: { disabled?: boolean }) {
           <p className="vv-slider__hint" role="status">
             {derived.status === "error"
               ? `The representative isovalues could not be prepared: ${derived.message ?? "unknown error"}`
-              : `Finding the representative isosurfaces on the server: ${stageLabel(derived.stage)}${
+              : `Finding the representative isosurfaces ${where}: ${stageLabel(derived.stage)}${
                   derived.fraction ? `, ${formatPercent(derived.fraction)}` : ""
                 }…`}
           </p>

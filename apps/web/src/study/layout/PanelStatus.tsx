@@ -4,6 +4,7 @@
 import { formatBytes, formatPercent } from "../state/format.ts";
 import { useStudy } from "../store/context.tsx";
 import { byteFraction, stageLabel } from "../store/load-state.ts";
+import { isLocalId } from "../local/local-process.ts";
 
 interface Line {
   text: string;
@@ -51,13 +52,18 @@ export function PanelStatus({ technique }: { technique: "dvr" | "ir" }) {
       else if (m.status === "loading" && m.isovalue === isovalue) {
         const f = byteFraction(m.progress);
         lines.push({
-          text: m.source === "worker" ? "Extracting the isosurface (marching cubes)…" : "Loading the isosurface…",
+          text:
+            m.source === "worker"
+              ? "Extracting the isosurface (marching cubes)…"
+              : m.level === "coarse"
+                ? "Showing a simplified isosurface; loading the full one…"
+                : "Loading the isosurface…",
           fraction: m.source === "worker" ? null : f,
         });
       }
       if (d.status === "building" && v.status !== "loading")
         lines.push({
-          text: `Preparing on the server: ${stageLabel(d.stage)}${d.fraction ? `, ${formatPercent(d.fraction)}` : ""}`,
+          text: `Preparing ${isLocalId(load.datasetId) ? "in this browser" : "on the server"}: ${stageLabel(d.stage)}${d.fraction ? `, ${formatPercent(d.fraction)}` : ""}`,
           fraction: d.fraction,
         });
     }

@@ -1,6 +1,9 @@
 // Drag and drop anywhere on the study workspace: while files are dragged over the page a drop target covers it,
-// and a drop opens them through the local panel store (folders are walked with the entries API).
+// and a drop opens them through the local panel store (folders are walked with the entries API). The target says
+// what fits (the memory limit in force) before anything is read.
 import { useEffect, useState } from "react";
+import { useStore } from "zustand";
+import { describeLimit } from "./local-limit.ts";
 import type { LocalPanelStore } from "./local-store.ts";
 
 const hasFiles = (e: DragEvent) => [...(e.dataTransfer?.types ?? [])].includes("Files");
@@ -35,6 +38,7 @@ export async function droppedFiles(data: DataTransfer): Promise<File[]> {
 
 export function LocalDropZone({ store }: { store: LocalPanelStore }) {
   const [over, setOver] = useState(false);
+  const maxBytes = useStore(store, (s) => s.maxBytes);
   useEffect(() => {
     let depth = 0;
     const enter = (e: DragEvent) => {
@@ -75,7 +79,10 @@ export function LocalDropZone({ store }: { store: LocalPanelStore }) {
   if (!over) return null;
   return (
     <div className="vv-local-drop" role="presentation">
-      <p className="vv-local-drop__text">Drop to open your volume in this browser. Nothing is uploaded.</p>
+      <div className="vv-local-drop__text">
+        <p>Drop to open your volume in this browser. Nothing is uploaded.</p>
+        <p className="vv-local-drop__limit">Up to {describeLimit(maxBytes)}; larger volumes can be downsampled.</p>
+      </div>
     </div>
   );
 }

@@ -1,4 +1,5 @@
-// The local pipeline's steps, each with its own progress bar, and Cancel.
+// The local pipeline's steps, each with its own progress bar, and Cancel. Once the volume is open (`opened`) the
+// same list goes on for the similarity map and representatives, and Cancel stops only those.
 import type { LocalStep } from "./local-protocol.ts";
 import { LOCAL_STEPS } from "./local-protocol.ts";
 import type { StepState } from "./local-store.ts";
@@ -15,16 +16,20 @@ const STEP_NAMES: Record<LocalStep, string> = {
 export function LocalProgress({
   label,
   steps,
+  opened = false,
   onCancel,
 }: {
   label: string;
   steps: Record<LocalStep, StepState>;
+  opened?: boolean;
   onCancel: () => void;
 }) {
   return (
     <div className="vv-local__progress" role="group" aria-label={`Processing ${label}`}>
       <p className="vv-local__status" role="status">
-        Processing {label} in this browser…
+        {opened
+          ? `${label} is open; finding its representative isosurfaces in this browser…`
+          : `Processing ${label} in this browser…`}
       </p>
       <ol className="vv-local__steps">
         {LOCAL_STEPS.map((s) => {

@@ -5,7 +5,8 @@ import { useEffect, useId } from "react";
 import { useStore } from "zustand";
 import { LocalProgress } from "./LocalProgress.tsx";
 import { LocalRawForm } from "./LocalRawForm.tsx";
-import { formatBytes, LOCAL_VOLUME_MAX_BYTES } from "./local-process.ts";
+import { describeLimit, downsampledDims } from "./local-limit.ts";
+import { formatBytes } from "./local-process.ts";
 import type { LocalPanelStore } from "./local-store.ts";
 import "./local.css";
 
@@ -119,10 +120,11 @@ export function LocalVolumePanel(props: LocalVolumePanelProps) {
       <Pickers store={store} />
       <p className="vv-local__hint">
         Or drop files or a folder anywhere on the workspace. NRRD, NIfTI, VTI, MetaImage, VTK, raw and DICOM series open
-        in this browser; nothing is uploaded. Up to {formatBytes(LOCAL_VOLUME_MAX_BYTES)} of voxels (512³ at 16 bits);
-        larger volumes can be downsampled.
+        in this browser; nothing is uploaded. Up to {describeLimit(s.maxBytes)}; larger volumes can be downsampled.
       </p>
-      {s.job && s.label && <LocalProgress label={s.label} steps={s.job.steps} onCancel={s.cancel} />}
+      {s.job && s.label && (
+        <LocalProgress label={s.label} steps={s.job.steps} opened={s.job.opened} onCancel={s.cancel} />
+      )}
       {s.error && (
         <div className="vv-local__error" role="alert">
           <p>
@@ -149,17 +151,34 @@ export function LocalVolumePanel(props: LocalVolumePanelProps) {
         <div className="vv-local__offer" role="alertdialog" aria-label="Volume too large">
           <p>
             {s.question.name} is {s.question.dims.join("×")} {s.question.voxelType}, {formatBytes(s.question.bytes)} of
-            voxels: more than this browser can safely hold ({formatBytes(LOCAL_VOLUME_MAX_BYTES)}). Open a copy
-            downsampled by {2 ** s.question.halvings} along each axis?
+            voxels: more than this browser can safely hold ({formatBytes(s.maxBytes)}). Open a copy downsampled by{" "}
+            {2 ** s.question.halvings} along each axis (
+            {downsampledDims(s.question.dims, s.question.halvings).join("×")}
+            )?
           </p>
           <div className="vv-local__actions">
-            <button type="button" className="vv-button vv-button--primary vv-button--small" onClick={s.downsample}>
+            {/* An alertdialog takes the focus, so the keyboard answers it at once (Enter downsamples). */}
+            <button
+              type="button"
+              className="vv-button vv-button--primary vv-button--small"
+              autoFocus
+              onClick={s.downsample}
+            >
               Downsample and open
             </button>
-            <button type="button" className="vv-button vv-button--small" onClick={s.dismiss}>
+            <button type="button" className="vv-button vv-button--small" onClick={s.decline}>
               Cancel
             </button>
           </div>
+        </div>
+      )}
+      {s.notice && (
+        <div className="vv-local__notice" role="status">
+          <p>{s.notice}</p>
+          {/* The declined offer's Cancel is gone: the focus goes here rather than to the page's start. */}
+          <button type="button" className="vv-button vv-button--small" autoFocus onClick={s.dismiss}>
+            Dismiss
+          </button>
         </div>
       )}
       <MyVolumes {...props} />

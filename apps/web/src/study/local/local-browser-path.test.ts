@@ -93,7 +93,7 @@ describe("routingDatasetDeps", () => {
       dispose: disposeRemote,
     } as unknown as DatasetDeps;
     const session = {
-      meta: { stats: "local-stats" },
+      opened: { stats: "local-stats" },
       mesh: vi.fn((i: number) => Promise.resolve(`local-mesh-${i}`)),
     };
     const sessionOf = vi.fn(() => Promise.resolve(session));

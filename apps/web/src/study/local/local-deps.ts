@@ -1,9 +1,12 @@
 // The study store's DatasetDeps for local volumes (ids "local:<sha>"), answered from the pipeline worker's
 // session and IndexedDB instead of the server, and the routing deps that send local ids here and everything else to
-// httpDatasetDeps, so the dataset slice's ordering and cancellation rules apply to both unchanged.
+// httpDatasetDeps, so the dataset slice's ordering and cancellation rules apply to both unchanged. A volume just
+// dropped is answered while its pipeline still runs: its view says "building" with the pipeline's progress (as a
+// server build's does), the statistics are there at once, and the similarity map waits for the pipeline.
 import { renderParamsFromDefaults, type DatasetView, type RenderParams } from "@volumevisual/quiz-schema";
 import type { Volume } from "@volumevisual/volume";
 import type { DatasetDeps } from "../data/dataset-deps.ts";
+import type { BuildWait } from "../data/http.ts";
 import {
   loadLocalSession,
   LocalVolumeError,
@@ -12,6 +15,7 @@ import {
   defaultWorker,
 } from "./local-client.ts";
 import { isLocalId } from "./local-process.ts";
+import type { LocalStep } from "./local-protocol.ts";
 
 const abortable = <T>(promise: Promise<T>, signal?: AbortSignal): Promise<T> =>
   !signal
@@ -34,7 +38,7 @@ export class LocalVolumes {
 
   /** A session the drop target just finished: it becomes the one its id opens. */
   adopt(session: LocalSession) {
-    this.add(session.meta.id, Promise.resolve(session));
+    this.add(session.id, Promise.resolve(session));
   }
 
   private add(id: string, session: Promise<LocalSession>) {
@@ -69,12 +73,14 @@ export class LocalVolumes {
   /** The view with its similarity picture as a blob URL (made once per session). */
   async view(id: string): Promise<DatasetView> {
     const session = await this.session(id);
+    const meta = session.meta;
+    if (!meta) return buildingView(session.opened.view, session.progress);
     const entry = this.sessions.get(id);
     if (entry && !entry.imageUrl && typeof URL.createObjectURL === "function")
       entry.imageUrl = URL.createObjectURL(
-        new Blob([session.meta.similarityPng as Uint8Array<ArrayBuffer>], { type: "image/png" }),
+        new Blob([meta.similarityPng as Uint8Array<ArrayBuffer>], { type: "image/png" }),
       );
-    const view = session.meta.view;
+    const view = meta.view;
     return {
       ...view,
       variables: view.variables.map((v) => ({ ...v, urls: { ...v.urls, similarityImage: entry?.imageUrl ?? "" } })),
@@ -110,6 +116,49 @@ export class LocalVolumes {
 
 const datasetOf = (url: string) => url.split("/")[0]!;
 
+/** The pipeline's steps in the server build's stage names (store/load-state.ts stageLabel says them in words). */
+const STAGE_OF: Record<LocalStep, string> = {
+  read: "load",
+  parse: "load",
+  stats: "stats",
+  similarity: "similarity",
+  meshes: "meshes",
+  save: "write",
+};
+
+/** A view still building, with the pipeline's last progress in its build state. */
+export function buildingView(view: DatasetView, progress: { step: LocalStep; fraction: number } | null): DatasetView {
+  if (!progress) return view;
+  const build = { state: "building" as const, stage: STAGE_OF[progress.step], fraction: progress.fraction };
+  return { ...view, variables: view.variables.map((v) => ({ ...v, build })) };
+}
+
+/** The similarity map once the session's pipeline has it, reporting its progress meanwhile. */
+async function similarityOf(session: LocalSession, onWait: (w: BuildWait) => void, signal?: AbortSignal) {
+  if (session.meta) return session.meta.similarity;
+  const report = (p: { step: LocalStep; fraction: number }) =>
+    onWait({
+      state: "building",
+      stage: STAGE_OF[p.step],
+      fraction: p.fraction,
+      message: "Being prepared in this browser.",
+    });
+  if (session.progress) report(session.progress);
+  const stop = session.watch(report);
+  try {
+    return (await abortable(session.built, signal)).similarity;
+  } catch (err) {
+    if (!signal?.aborted && err instanceof DOMException && err.name === "AbortError")
+      throw new LocalVolumeError(
+        null,
+        "the similarity map and representatives were not built (Cancel). Open the file again to build them.",
+      );
+    throw err;
+  } finally {
+    stop();
+  }
+}
+
 export function localRenderParams(view: DatasetView): RenderParams {
   return renderParamsFromDefaults({ id: view.id }, view.variables[0]!.defaults);
 }
@@ -127,9 +176,9 @@ export function localDatasetDeps(local: LocalVolumes): Omit<DatasetDeps, "fetchC
       return v;
     },
     fetchStats: async (variable, _onWait, signal) =>
-      (await abortable(local.session(datasetOf(variable.urls.stats)), signal)).meta.stats,
-    fetchSimilarity: async (variable, _onWait, signal) =>
-      (await abortable(local.session(datasetOf(variable.urls.similarity)), signal)).meta.similarity,
+      (await abortable(local.session(datasetOf(variable.urls.stats)), signal)).opened.stats,
+    fetchSimilarity: async (variable, onWait, signal) =>
+      similarityOf(await abortable(local.session(datasetOf(variable.urls.similarity)), signal), onWait, signal),
     fetchMesh: async (rep, onProgress, signal) => {
       const index = Number(rep.url.split("/").pop());
       const mesh = await abortable((await local.session(datasetOf(rep.url))).mesh(index), signal);
@@ -154,7 +203,7 @@ export function routingDatasetDeps(remote: DatasetDeps, local: LocalVolumes): Da
     fetchStats: (variable, onWait, signal) => byUrl(variable.urls.stats).fetchStats(variable, onWait, signal),
     fetchSimilarity: (variable, onWait, signal) =>
       byUrl(variable.urls.similarity).fetchSimilarity(variable, onWait, signal),
-    fetchMesh: (rep, onProgress, signal) => byUrl(rep.url).fetchMesh(rep, onProgress, signal),
+    fetchMesh: (rep, onProgress, signal, level) => byUrl(rep.url).fetchMesh(rep, onProgress, signal, level),
     extractMesh: (volume, isovalue) => (local.owner(volume) ? l : remote).extractMesh(volume, isovalue),
     dispose: () => {
       l.dispose();

@@ -4,7 +4,6 @@ import { describe, expect, it } from "vitest";
 import {
   downsampleByTwo,
   halvingsToFit,
-  histogramPercentile,
   isLocalId,
   localDatasetView,
   localId,
@@ -42,19 +41,30 @@ describe("downsampleByTwo", () => {
 });
 
 describe("the defaults of a local volume", () => {
-  it("ramps the opacity over the values above the 60th percentile", () => {
+  it("is the catalogue importer's suggestion from the histogram alone: clear background, a faint and an opaque layer", () => {
     const counts = new Array<number>(10).fill(0);
-    counts[0] = 70; // background
+    counts[0] = 70; // background: its peak ends after the second bin
     counts[9] = 30;
-    expect(histogramPercentile(counts, 0.6)).toBe(0.1);
-    expect(histogramPercentile(counts, 0.75)).toBe(1);
-    const tf = localTransferFunction(counts);
-    expect(tf.opacityNodes).toEqual([
-      { value: 0, opacity: 0 },
-      { value: 0.1, opacity: 0 },
-      { value: 0.55, opacity: 0.08 },
-      { value: 1, opacity: 0.35 },
-    ]);
+    // No similarity map yet: the layers at a quarter and then half of the rest of the range above the background.
+    expect(localTransferFunction(counts)).toEqual({
+      colorNodes: [
+        { value: 0, color: "#3b4cc0" },
+        { value: 0.2, color: "#3b4cc0" },
+        { value: 0.36, color: "#7da0f9" },
+        { value: 0.52, color: "#c9d7f0" },
+        { value: 0.68, color: "#f6c6ad" },
+        { value: 0.84, color: "#e7745b" },
+        { value: 1, color: "#b40426" },
+      ],
+      opacityNodes: [
+        { value: 0, opacity: 0 },
+        { value: 0.2, opacity: 0 },
+        { value: 0.4, opacity: 0.015 },
+        { value: 0.62, opacity: 0.02 },
+        { value: 0.7, opacity: 0.3 },
+        { value: 1, opacity: 0.5 },
+      ],
+    });
   });
 
   it("starts at the most representative isovalue, else mid-range", () => {

@@ -11,7 +11,16 @@ import {
   type DatasetView,
   type TransferFunction,
 } from "@volumevisual/quiz-schema";
-import { BYTES_PER_VOXEL, createVolume, voxelArray, voxelCount, type Vec3, type Volume } from "@volumevisual/volume";
+import {
+  BYTES_PER_VOXEL,
+  createVolume,
+  suggestTransferFunction,
+  transferLevels,
+  voxelArray,
+  voxelCount,
+  type Vec3,
+  type Volume,
+} from "@volumevisual/volume";
 
 /** Ids of local data sets: never a catalogue id (those are lower-case words joined by hyphens). */
 export const LOCAL_PREFIX = "local:";
@@ -81,40 +90,13 @@ export function downsampleByTwo(volume: Volume): Volume {
   });
 }
 
-/** The normalized value below which `fraction` of the histogram's samples lie. */
-export function histogramPercentile(counts: readonly number[], fraction: number): number {
-  const total = counts.reduce((a, b) => a + b, 0);
-  if (total === 0 || counts.length === 0) return 0.5;
-  let seen = 0;
-  for (let i = 0; i < counts.length; i++) {
-    seen += counts[i] as number;
-    if (seen >= fraction * total) return (i + 1) / counts.length;
-  }
-  return 1;
-}
-
 /**
- * A ramp over the upper percentiles: transparent up to the 60th percentile of the values (mostly background in
- * scans and simulations alike), rising to 0.35 at the top; colors from dark to light over the same span.
+ * The catalogue importer's suggested transfer function (packages/volume suggestTransferFunction), from the
+ * histogram alone: the volume opens before its similarity map exists, and its transfer function must not change
+ * when the map arrives. Colored as the data set view's domain ("scientific"), as a course volume of the same file is.
  */
 export function localTransferFunction(counts: readonly number[]): TransferFunction {
-  const round = (v: number) => Math.round(v * 10000) / 10000;
-  const start = round(Math.min(0.9, histogramPercentile(counts, 0.6)));
-  const mid = round(start + (1 - start) / 2);
-  return {
-    colorNodes: [
-      { value: 0, color: "#3a0c0c" },
-      { value: start, color: "#b5572c" },
-      { value: mid, color: "#e0b070" },
-      { value: 1, color: "#f7ecd8" },
-    ],
-    opacityNodes: [
-      { value: 0, opacity: 0 },
-      { value: start, opacity: 0 },
-      { value: mid, opacity: 0.08 },
-      { value: 1, opacity: 0.35 },
-    ],
-  };
+  return suggestTransferFunction(transferLevels(counts), "scientific");
 }
 
 /** The starting isovalue: the most representative isosurface, else the middle of the range. */
@@ -133,8 +115,9 @@ export interface LocalViewInit {
   volume: Pick<Volume, "dims" | "spacing" | "type" | "range">;
   fileBytes: number;
   stats: DatasetStats;
-  similarity: DatasetSimilarity;
-  representatives: DatasetRepresentative[];
+  /** Null while the similarity map is still being computed: the view then says it is building. */
+  similarity: DatasetSimilarity | null;
+  representatives: DatasetRepresentative[] | null;
   /** Said under the data set's description: downsampling, a DICOM series' ignored files. */
   notes: string[];
   spacingUnit?: "mm" | "unit";
@@ -149,7 +132,7 @@ export function localDatasetView(init: LocalViewInit): DatasetView {
     view: { ...DEFAULT_VIEW, rotation: [0, 0, 0, 1] },
     samplingRate: 1,
     lighting: { ...DEFAULT_LIGHTING },
-    isovalue: localIsovalue(init.similarity, init.volume.range),
+    isovalue: localIsovalue(init.similarity ?? { isovalues: [], selectionOrder: [] }, init.volume.range),
     background: "#ffffff",
   };
   return {
@@ -184,12 +167,15 @@ export function localDatasetView(init: LocalViewInit): DatasetView {
           similarity: `${base}/similarity`,
           similarityImage: "",
         },
-        build: {
-          state: "built",
-          builtAt: new Date(0).toISOString(),
-          isovalues: init.similarity.isovalues.length,
-          representatives: init.representatives,
-        },
+        build:
+          init.similarity && init.representatives
+            ? {
+                state: "built",
+                builtAt: new Date(0).toISOString(),
+                isovalues: init.similarity.isovalues.length,
+                representatives: init.representatives,
+              }
+            : { state: "building", stage: "similarity", fraction: 0 },
       },
     ],
   };

@@ -1,10 +1,12 @@
 // The study page's local-volume wiring in one place: the routing deps (local ids to the pipeline worker's session,
 // the rest to the server), the panel's store, and the bench's "vv:local:first-dvr-frame" mark, set on the first
-// frame the stage draws (layout/frame-marks.ts "vv:study:dvr-frame") of a volume that was just dropped.
+// frame the stage draws (layout/frame-marks.ts "vv:study:dvr-frame") of a volume that was just dropped, which also
+// tells that volume's worker to go on with its similarity map.
 import { navigate } from "../../router/router.tsx";
 import { studyPath } from "../../router/routes.ts";
 import type { DatasetDeps } from "../data/dataset-deps.ts";
 import { LocalVolumes, routingDatasetDeps } from "./local-deps.ts";
+import { localVolumeLimit } from "./local-limit.ts";
 import { createLocalPanelStore, type LocalPanelStore } from "./local-store.ts";
 
 export interface LocalStudy {
@@ -18,6 +20,7 @@ export function createLocalStudy(remote: DatasetDeps): LocalStudy {
   let awaitingFrame: string | null = null;
   const panel = createLocalPanelStore({
     volumes,
+    maxBytes: localVolumeLimit(),
     onReady: (id) => {
       awaitingFrame = id;
       navigate(studyPath(id));
@@ -32,8 +35,14 @@ export function createLocalStudy(remote: DatasetDeps): LocalStudy {
       for (const entry of list.getEntries()) {
         const detail = (entry as PerformanceMark).detail as { dataset?: string } | null;
         if (entry.name === "vv:study:dvr-frame" && awaitingFrame && detail?.dataset === awaitingFrame) {
+          const id = awaitingFrame;
           awaitingFrame = null;
-          performance.mark("vv:local:first-dvr-frame", { detail: { dataset: detail.dataset } });
+          performance.mark("vv:local:first-dvr-frame", { detail: { dataset: id } });
+          // Its similarity map waits for this frame before it takes every core (local-worker.ts SHOWN_WAIT_MS).
+          void volumes.session(id).then(
+            (s) => s.shown(),
+            () => undefined,
+          );
         }
       }
     });

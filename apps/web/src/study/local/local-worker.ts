@@ -1,8 +1,10 @@
 // The local pipeline, off the main thread: read the dropped files, parse them (open-files.ts), downsample when
-// asked, histogram and gradient statistics, the isosurface similarity map and its representatives, a mesh per
-// representative, and the save into "My volumes" (local-db.ts). Then it keeps the volume and the meshes and
-// answers the page's requests for copies of them (transferred), and marching cubes for other isovalues. Cancel is
-// the page terminating this worker. Messages: local-protocol.ts.
+// asked, histogram and gradient statistics, then "opened" (the page shows the volume from here on), then the
+// isosurface similarity map and its representatives, a mesh per representative, and the save into "My volumes"
+// (local-db.ts), then "ready". From "opened" on it keeps the volume (and later the meshes) and answers the page's
+// requests for copies of them (transferred), and marching cubes for other isovalues, between the pipeline's own
+// tasks. Cancel before "opened" is the page terminating this worker; after it, a "cancel" message that stops the
+// similarity map and meshes and keeps serving the volume. Messages: local-protocol.ts.
 import type { DatasetRepresentative, DatasetSimilarity, DatasetStats } from "@volumevisual/quiz-schema";
 import {
   computeSimilarityMap,
@@ -27,9 +29,9 @@ import {
   localId,
   volumeBytes,
 } from "./local-process.ts";
-import type { LocalRequest, LocalResponse, LocalStep, TransferredMesh } from "./local-protocol.ts";
+import type { LocalRequest, LocalResponse, LocalStep, TransferredMesh, TransferredVolume } from "./local-protocol.ts";
 import { openLocalFiles, type LocalFile } from "./open-files.ts";
-import { browserSimilarityRunner } from "./similarity-runner.ts";
+import { browserSimilarityRunner, type DisposableRunner } from "./similarity-runner.ts";
 
 const scope = self as unknown as {
   postMessage(message: LocalResponse, transfer?: Transferable[]): void;
@@ -40,6 +42,22 @@ let volume: Volume | null = null;
 /** Decoded lazily after a load from IndexedDB; straight from marching cubes after processing. */
 let meshes: (IsosurfaceMesh | null)[] = [];
 let encoded: Uint8Array[] = [];
+/** Set by a "cancel" after "opened": the build stops at its next step, the volume stays. */
+let cancelled = false;
+let runner: DisposableRunner | null = null;
+
+/**
+ * How long the build waits, after "opened", for the page to say it has drawn the volume ("shown"): the first frame
+ * (the GPU upload, SwiftShader's drawing on a machine without a GPU) is on the page's cores too, and a similarity
+ * map started at once on every core slowed it several times over. A page that never draws still gets its build.
+ */
+const SHOWN_WAIT_MS = 15_000;
+let markShown: (() => void) | null = null;
+const shown = new Promise<void>((resolve) => (markShown = resolve));
+
+const stopped = () => new DOMException("cancelled", "AbortError");
+/** Lets the page's "volume", "extract" and "cancel" messages in between the pipeline's own long steps. */
+const yieldToMessages = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
 const post = (m: LocalResponse, transfer: Transferable[] = []) => scope.postMessage(m, transfer);
 const progress = (step: LocalStep, fraction: number, detail?: string) =>
@@ -53,6 +71,12 @@ async function digest(files: LocalFile[], options: unknown): Promise<string> {
     parts.push(f.name, hex(await crypto.subtle.digest("SHA-256", f.bytes as Uint8Array<ArrayBuffer>)));
   parts.push(JSON.stringify(options ?? null));
   return hex(await crypto.subtle.digest("SHA-256", new TextEncoder().encode(parts.join("\n"))));
+}
+
+function copyVolume(v: Volume): [TransferredVolume, Transferable[]] {
+  const data = v.data.slice();
+  const copy = { dims: v.dims, spacing: v.spacing, origin: v.origin, type: v.type, data };
+  return [{ ...copy, range: [v.range[0], v.range[1]] }, [data.buffer]];
 }
 
 function copyMesh(mesh: IsosurfaceMesh): [TransferredMesh, Transferable[]] {
@@ -120,8 +144,48 @@ async function open(request: Extract<LocalRequest, { type: "open" }>): Promise<v
   };
   progress("stats", 1);
 
+  // Shown from here: the page opens the volume with its default transfer function while the rest is built.
+  volume = v;
+  const view = (similarity: DatasetSimilarity | null, representatives: DatasetRepresentative[] | null) =>
+    localDatasetView({
+      id,
+      name: opened.name,
+      volume: v,
+      fileBytes: total,
+      stats,
+      similarity,
+      representatives,
+      notes,
+      spacingUnit: opened.spacingUnit,
+    });
+  const [copy, transfer] = copyVolume(v);
+  post({ type: "opened", opened: { id, name: opened.name, view: view(null, null), stats }, volume: copy }, transfer);
+  await Promise.race([shown, new Promise((resolve) => setTimeout(resolve, SHOWN_WAIT_MS))]);
+
+  try {
+    const meta = await build(id, opened.name, v, stats, view);
+    post({ type: "ready", meta });
+  } catch (err) {
+    const isCancel = err instanceof DOMException && err.name === "AbortError";
+    const message = err instanceof Error ? err.message : String(err);
+    post({ type: "error", code: null, message, build: { cancelled: isCancel } });
+  }
+}
+
+/** The similarity map, representatives, their meshes and the save: everything after "opened". */
+async function build(
+  id: string,
+  name: string,
+  v: Volume,
+  stats: DatasetStats,
+  view: (similarity: DatasetSimilarity, representatives: DatasetRepresentative[]) => LocalMeta["view"],
+): Promise<LocalMeta> {
+  const check = () => {
+    if (cancelled) throw stopped();
+  };
+  check();
   progress("similarity", 0);
-  const runner = browserSimilarityRunner();
+  runner = browserSimilarityRunner();
   let map;
   try {
     map = await computeSimilarityMap(v, {
@@ -135,7 +199,9 @@ async function open(request: Extract<LocalRequest, { type: "open" }>): Promise<v
     });
   } finally {
     runner.dispose();
+    runner = null;
   }
+  check();
   const similarity: DatasetSimilarity = {
     dataset: id,
     variable: "value",
@@ -151,15 +217,17 @@ async function open(request: Extract<LocalRequest, { type: "open" }>): Promise<v
   progress("similarity", 1);
 
   const representatives: DatasetRepresentative[] = [];
-  meshes = [];
-  encoded = [];
+  const built: IsosurfaceMesh[] = [];
+  const bytesOf: Uint8Array[] = [];
   for (const [k, index] of map.representativeIndices.entries()) {
     const isovalue = map.isovalues[index] as number;
     progress("meshes", k / map.representativeIndices.length, `isovalue ${round(isovalue, 4)}`);
+    await yieldToMessages();
+    check();
     const mesh = marchingCubes(v, isovalue);
     const bytes = encodeMesh(mesh, isovalue);
-    meshes.push(mesh);
-    encoded.push(bytes);
+    built.push(mesh);
+    bytesOf.push(bytes);
     representatives.push({
       isovalue: similarity.isovalues[index] as number,
       rank: map.selectionOrder.indexOf(index) + 1,
@@ -170,28 +238,21 @@ async function open(request: Extract<LocalRequest, { type: "open" }>): Promise<v
     });
   }
   progress("meshes", 1);
+  await yieldToMessages();
+  check();
+  meshes = built;
+  encoded = bytesOf;
 
   progress("save", 0);
-  volume = v;
   const onDisk = v.data.byteLength + encoded.reduce((a, b) => a + b.length, 0) + png.length;
   const meta: LocalMeta = {
     id,
-    name: opened.name,
+    name,
     dims: [...v.dims],
     type: v.type,
     bytesOnDisk: onDisk,
     savedAt: new Date().toISOString(),
-    view: localDatasetView({
-      id,
-      name: opened.name,
-      volume: v,
-      fileBytes: total,
-      stats,
-      similarity,
-      representatives,
-      notes,
-      spacingUnit: opened.spacingUnit,
-    }),
+    view: view(similarity, representatives),
     stats,
     similarity,
     similarityPng: png,
@@ -206,6 +267,7 @@ async function open(request: Extract<LocalRequest, { type: "open" }>): Promise<v
     data: v.data,
     meshes: encoded,
   };
+  // Written only now, whole: a reload never finds a half-built volume in My volumes.
   try {
     await saveLocal(meta, data);
   } catch (err) {
@@ -215,7 +277,7 @@ async function open(request: Extract<LocalRequest, { type: "open" }>): Promise<v
     ];
   }
   progress("save", 1);
-  post({ type: "ready", meta });
+  return meta;
 }
 
 async function load(id: string): Promise<void> {
@@ -240,25 +302,17 @@ scope.onmessage = (event) => {
   const request = event.data;
   void (async () => {
     try {
-      if (request.type === "open") await open(request);
+      if (request.type === "cancel") {
+        cancelled = true;
+        runner?.dispose();
+        markShown?.();
+      } else if (request.type === "shown") markShown?.();
+      else if (request.type === "open") await open(request);
       else if (request.type === "load") await load(request.id);
       else if (request.type === "volume") {
         if (!volume) throw new Error("no volume is open in this worker");
-        const data = volume.data.slice();
-        post(
-          {
-            type: "volume",
-            volume: {
-              dims: volume.dims,
-              spacing: volume.spacing,
-              origin: volume.origin,
-              type: volume.type,
-              range: [volume.range[0], volume.range[1]],
-              data,
-            },
-          },
-          [data.buffer],
-        );
+        const [copy, transfer] = copyVolume(volume);
+        post({ type: "volume", volume: copy }, transfer);
       } else if (request.type === "mesh" || request.type === "extract") {
         try {
           let mesh: IsosurfaceMesh;
