@@ -6,6 +6,8 @@
 //   npm run bench -- study-first-hour                      all study data sets
 //   DATASETS=fuel,engine npm run bench -- study-first-hour only these
 //   BEFORE=e2e/bench/study-first-hour.before.json ...     prints those numbers beside this run's
+//   COARSE=off ...                                         hides the meshes' coarse levels from the page (full meshes
+//                                                          only, as before them), for a comparison in the same minutes
 // Writes test-results/bench/study-first-hour.json (this run's numbers, the form BEFORE reads).
 import { appendFileSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { dirname, resolve } from "node:path";
@@ -34,6 +36,12 @@ interface Row {
   ir: number | null;
   switchIr: number | null;
   stepIr: number | null;
+  /** The same waits until the full mesh is drawn (the first IR frame may be a coarse level: frame-marks.ts). */
+  irFull?: number | null;
+  switchIrFull?: number | null;
+  stepIrFull?: number | null;
+  /** Where the first full mesh's time went, seconds: request to last byte, decoding in the worker, then to its frame. */
+  profile?: { requested: number; bytes: number; decode: number; toFrame: number } | null;
   meshBytes: number;
   volumeBytes: number;
 }
@@ -42,22 +50,42 @@ test.use({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
 
 const MARK_TIMEOUT = 120_000;
 
-/** The start time (ms on the page's clock) of the first mark `name` for `dataset` after `after`. */
-async function markAfter(page: Page, name: string, dataset: string, after: number): Promise<number> {
+/**
+ * The start time (ms on the page's clock) of the first mark `name` for `dataset` after `after`; with `level`, the
+ * first of that level of detail only.
+ */
+async function markAfter(page: Page, name: string, dataset: string, after: number, level?: string): Promise<number> {
   const handle = await page.waitForFunction(
-    ({ name, dataset, after }) => {
-      const hit = performance
-        .getEntriesByName(name, "mark")
-        .find(
-          (m) =>
-            m.startTime > after && ((m as PerformanceMark).detail as { dataset?: string } | null)?.dataset === dataset,
-        );
+    ({ name, dataset, after, level }) => {
+      const hit = performance.getEntriesByName(name, "mark").find((m) => {
+        const d = (m as PerformanceMark).detail as { dataset?: string; level?: string } | null;
+        return m.startTime > after && d?.dataset === dataset && (level === null || d?.level === level);
+      });
       return hit ? hit.startTime : null;
     },
-    { name, dataset, after },
+    { name, dataset, after, level: level ?? null },
     { timeout: MARK_TIMEOUT, polling: 50 },
   );
   return (await handle.jsonValue()) as number;
+}
+
+/** The data set listings without their representatives' `coarse` levels: the page then fetches full meshes only. */
+async function hideCoarseLevels(page: Page): Promise<void> {
+  await page.route(/\/api\/datasets(\/[^/]+)?$/, async (route) => {
+    const res = await route.fetch();
+    const body = (await res.json()) as unknown;
+    const strip = (v: unknown): unknown =>
+      Array.isArray(v)
+        ? v.map(strip)
+        : v && typeof v === "object"
+          ? Object.fromEntries(
+              Object.entries(v)
+                .filter(([k]) => k !== "coarse")
+                .map(([k, x]) => [k, strip(x)]),
+            )
+          : v;
+    await route.fulfill({ response: res, json: strip(body) });
+  });
 }
 
 const now = (page: Page) => page.evaluate(() => performance.now());
@@ -93,6 +121,31 @@ async function wireBytes(page: Page, dataset: string): Promise<{ mesh: number; v
   }, dataset);
 }
 
+/**
+ * The first full mesh's request, bytes and decoding (the mesh worker's measures, data/mesh-client.ts) and the time
+ * from its decoding to the frame that drew it (hand-over, upload, draw), in seconds.
+ */
+async function meshProfile(page: Page, frame: number): Promise<NonNullable<Row["profile"]> | null> {
+  return page.evaluate((frame) => {
+    const last = (name: string) =>
+      performance
+        .getEntriesByName(name, "measure")
+        .filter((m) => m.startTime + m.duration <= frame + 1)
+        .filter((m) => !((m as PerformanceMeasure).detail as { url: string }).url.endsWith("/coarse"))
+        .pop();
+    const bytes = last("vv:study:mesh-bytes");
+    const decode = last("vv:study:mesh-decode");
+    if (!bytes || !decode) return null;
+    const s = (ms: number) => Math.round(ms) / 1000;
+    return {
+      requested: s(bytes.startTime),
+      bytes: s(bytes.duration),
+      decode: s(decode.duration),
+      toFrame: s(frame - (decode.startTime + decode.duration)),
+    };
+  }, frame);
+}
+
 const seconds = (ms: number | null) => (ms === null ? null : Math.round(ms) / 1000);
 const rows: Row[] = [];
 
@@ -109,6 +162,7 @@ for (const [i, id] of DATASETS.entries()) {
     // A fresh context: nothing of this data set in the HTTP cache or the page's memory.
     const context = await browser.newContext();
     const page = await context.newPage();
+    if (process.env["COARSE"] === "off") await hideCoarseLevels(page);
     await skipTour(page);
     page.setDefaultTimeout(MARK_TIMEOUT);
     const row: Row = { dataset: id, dvr: null, ir: null, switchIr: null, stepIr: null, meshBytes: 0, volumeBytes: 0 };
@@ -116,6 +170,9 @@ for (const [i, id] of DATASETS.entries()) {
     await page.goto(`/study/${id}`);
     row.dvr = seconds(await markAfter(page, "vv:study:dvr-frame", id, 0));
     row.ir = seconds(await markAfter(page, "vv:study:ir-frame", id, 0));
+    const irFull = await markAfter(page, "vv:study:ir-frame", id, 0, "full");
+    row.irFull = seconds(irFull);
+    row.profile = await meshProfile(page, irFull);
     await expect(page.locator(".vv-study")).toHaveAttribute("data-status", "ready", { timeout: MARK_TIMEOUT });
 
     // What opening it cost on the wire (the step below fetches another mesh).
@@ -137,6 +194,7 @@ for (const [i, id] of DATASETS.entries()) {
       const t0 = await now(page);
       await page.keyboard.press("Enter");
       row.stepIr = seconds((await markAfter(page, "vv:study:ir-frame", id, t0)) - t0);
+      row.stepIrFull = seconds((await markAfter(page, "vv:study:ir-frame", id, t0, "full")) - t0);
     }
     // Switching from this data set to the next one in the list (the last goes to the first).
     const to = DATASETS[(i + 1) % DATASETS.length]!;
@@ -147,12 +205,16 @@ for (const [i, id] of DATASETS.entries()) {
       await menu.selectOption(to);
       const ir = (await markAfter(page, "vv:study:ir-frame", to, t0)) - t0;
       switched = seconds(ir);
+      const irFull = seconds((await markAfter(page, "vv:study:ir-frame", to, t0, "full")) - t0);
       const target = rows.find((r) => r.dataset === to);
       // Recorded on the data set switched to; the first data set's switch arrives with the last test.
-      if (target) target.switchIr = seconds(ir);
-      else pendingSwitch.set(to, seconds(ir));
+      if (target) {
+        target.switchIr = seconds(ir);
+        target.switchIrFull = irFull;
+      } else pendingSwitch.set(to, { ir: seconds(ir), full: irFull });
     }
-    row.switchIr ??= pendingSwitch.get(id) ?? null;
+    row.switchIr ??= pendingSwitch.get(id)?.ir ?? null;
+    row.switchIrFull ??= pendingSwitch.get(id)?.full ?? null;
     rows.push(row);
     // Each data set's numbers as soon as they are in, so a run cut short still says what it measured.
     const partial = resolve(repo, "test-results/bench/study-first-hour.partial.jsonl");
@@ -165,12 +227,13 @@ for (const [i, id] of DATASETS.entries()) {
   });
 }
 
-const pendingSwitch = new Map<string, number | null>();
+const pendingSwitch = new Map<string, { ir: number | null; full: number | null }>();
 
 test.afterAll(() => {
-  for (const [id, ir] of pendingSwitch) {
+  for (const [id, s] of pendingSwitch) {
     const r = rows.find((x) => x.dataset === id);
-    if (r && r.switchIr === null) r.switchIr = ir;
+    if (r && r.switchIr === null) r.switchIr = s.ir;
+    if (r && (r.switchIrFull ?? null) === null) r.switchIrFull = s.full;
   }
   const out = resolve(repo, "test-results/bench/study-first-hour.json");
   mkdirSync(dirname(out), { recursive: true });
@@ -179,8 +242,22 @@ test.afterAll(() => {
   const before: Row[] = beforeFile
     ? (JSON.parse(readFileSync(resolve(repo, beforeFile), "utf8")) as { rows: Row[] }).rows
     : [];
-  console.log(`\n[study first hour] ${formatTable(rows, before)}\nwritten to ${out}`);
+  console.log(`\n[study first hour] ${formatTable(rows, before)}\n${formatProfile(rows)}\nwritten to ${out}`);
 });
+
+function formatProfile(rows: Row[]): string {
+  const f = (v: number | null | undefined) => (v === null || v === undefined ? "-" : v.toFixed(2));
+  const lines = rows.map((r) => {
+    const p = r.profile;
+    const full = `IR full ${f(r.irFull)}, switch full ${f(r.switchIrFull)}, step full ${f(r.stepIrFull)}`;
+    const where = p
+      ? `first full mesh requested at ${f(p.requested)}, bytes ${f(p.bytes)}, decode ${f(p.decode)}, ` +
+        `to its frame ${f(p.toFrame)}`
+      : "no prebuilt mesh measured";
+    return `  ${r.dataset}: ${full}; ${where}`;
+  });
+  return ["Full meshes (s):", ...lines].join("\n");
+}
 
 function formatTable(after: Row[], before: Row[]): string {
   const f = (v: number | null | undefined) => (v === null || v === undefined ? "-" : v.toFixed(2));

@@ -22,7 +22,8 @@ beforeAll(async () => {
 });
 afterAll(() => rm(dir, { recursive: true, force: true }));
 
-const options = { ...DEFAULT_BUILD_OPTIONS, isovalues: 32 };
+// A coarse budget under the blobs' larger meshes, so their coarse levels are built too.
+const options = { ...DEFAULT_BUILD_OPTIONS, isovalues: 32, coarseTriangles: 400 };
 
 describe("catalogue build", () => {
   it("builds statistics, the similarity map and a mesh per representative, then skips what is up to date", async () => {
@@ -57,7 +58,25 @@ describe("catalogue build", () => {
       expect(mesh.positions.length / 3).toBe(r.vertices);
       expect(bytes.length).toBe(r.meshBytes);
       expect(mesh.isovalue).toBe(r.isovalue);
+      if (r.coarse) {
+        expect(r.coarse.file).toBe(`meshes/${k}.coarse.vvm2.gz`);
+        const coarseBytes = gunzipSync(await readFile(resolve(out, r.coarse.file)));
+        const coarse = await decodeCompressedMesh(coarseBytes);
+        expect([coarse.triangles, coarse.vertices, coarseBytes.length]).toEqual([
+          r.coarse.triangles,
+          r.coarse.vertices,
+          r.coarse.meshBytes,
+        ]);
+        expect(coarse.isovalue).toBe(r.isovalue);
+      }
     }
+    // Exactly the meshes over the budget have a coarse level, each of the budget's triangles.
+    expect(blobs.representatives.map((r) => [r.triangles, r.coarse?.triangles ?? null])).toEqual([
+      [948, 400],
+      [684, 400],
+      [464, 400],
+      [224, null],
+    ]);
     const png = await readFile(resolve(out, "similarity.png"));
     expect(png.subarray(1, 4).toString()).toBe("PNG");
 

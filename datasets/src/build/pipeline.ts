@@ -14,6 +14,7 @@ import {
   marchingCubes,
   moments,
   similarityMapPng,
+  simplifyMesh,
   type SimilarityRunner,
   type Volume,
 } from "@volumevisual/volume";
@@ -150,6 +151,21 @@ export async function buildVariable(
       const name = `meshes/${k}.vvm2.gz`;
       const encoded = await encodeCompressedMesh(mesh, isovalue);
       await put(name, gzipSync(encoded, { level: 9 }), "application/vnd.volumevisual.mesh", true);
+      // A coarse level of detail of a large mesh (volume mesh/coarse-mesh.ts), shown while the full one streams in.
+      const coarse = await simplifyMesh(mesh, ctx.options.coarseTriangles);
+      let coarseRecord: Representative["coarse"];
+      if (coarse) {
+        const coarseName = `meshes/${k}.coarse.vvm2.gz`;
+        const coarseEncoded = await encodeCompressedMesh(coarse.mesh, isovalue);
+        await put(coarseName, gzipSync(coarseEncoded, { level: 9 }), "application/vnd.volumevisual.mesh", true);
+        coarseRecord = {
+          vertices: new DataView(coarseEncoded.buffer).getUint32(4, true),
+          triangles: coarse.mesh.indices.length / 3,
+          meshBytes: coarseEncoded.length,
+          error: round(coarse.error, 4),
+          file: coarseName,
+        };
+      }
       representatives.push({
         isovalue,
         rank: map.selectionOrder.indexOf(index) + 1,
@@ -157,6 +173,7 @@ export async function buildVariable(
         triangles: mesh.indices.length / 3,
         meshBytes: encoded.length,
         file: name,
+        ...(coarseRecord ? { coarse: coarseRecord } : {}),
       });
     }
     lap("meshes", t);

@@ -3,16 +3,19 @@
 import { readFile } from "node:fs/promises";
 import { resolve } from "node:path";
 import { createHash } from "node:crypto";
+import { COARSE_TRIANGLE_BUDGET } from "@volumevisual/volume";
 import { z } from "zod";
 
 /** Bump when the outputs change for the same inputs; every cached build is then out of date. */
-export const PIPELINE_VERSION = 3;
+export const PIPELINE_VERSION = 4;
 
 export const BuildOptionsSchema = z.object({
   /** Isovalues sampled for the similarity map. */
   isovalues: z.number().int().min(4).max(512).default(128),
   /** Blocks along the longest axis of the distance-field grid. */
   maxBlocks: z.number().int().min(8).max(256).default(48),
+  /** Meshes over this many triangles also get a coarse level of detail of this many (volume mesh/coarse-mesh.ts). */
+  coarseTriangles: z.number().int().min(100).default(COARSE_TRIANGLE_BUDGET),
 });
 export type BuildOptions = z.output<typeof BuildOptionsSchema>;
 export const DEFAULT_BUILD_OPTIONS: BuildOptions = BuildOptionsSchema.parse({});
@@ -35,6 +38,17 @@ export const RepresentativeSchema = z.object({
   /** The VVM2 mesh's size before the file's gzip (what a browser holds once the transfer is inflated). */
   meshBytes: z.number().int().min(0),
   file: z.string(),
+  /** The coarse level of detail of a mesh over the budget (volume mesh/coarse-mesh.ts); absent for smaller ones. */
+  coarse: z
+    .object({
+      vertices: z.number().int().min(0),
+      triangles: z.number().int().min(0),
+      meshBytes: z.number().int().min(0),
+      /** The simplifier's estimate of its distance from the full surface, in mesh units. */
+      error: z.number().min(0),
+      file: z.string(),
+    })
+    .optional(),
 });
 export type Representative = z.output<typeof RepresentativeSchema>;
 

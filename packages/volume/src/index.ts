@@ -31,6 +31,10 @@ export type { OpenFilesOptions, OpenedVolumeFiles } from "./files/open-files.ts"
 export { openVolumeFiles } from "./files/open-files.ts";
 export type { UnzipLimits } from "./files/zip.ts";
 export { isZip, unzipFiles } from "./files/zip.ts";
+// Packing several files into one zip (the share upload): packVolumeFiles(files, { level }) => zip bytes, the same
+// for the same files; packedName(names) => "series.zip". openVolumeFiles reads the zip back.
+export type { PackableFile, PackOptions } from "./files/pack.ts";
+export { packedName, packVolumeFiles } from "./files/pack.ts";
 
 // Marching cubes: marchingCubes(volume, isovalue, options?) => { positions, normals, indices }. Positions are
 // voxel index * spacing (add volume.origin for world space), normals point to lower values, shared vertices.
@@ -44,6 +48,8 @@ export type { DecodedMesh, EncodedMeshInfo } from "./mesh/mesh-codec.ts";
 export { MeshFormatError, decodeMesh, encodeMesh, readMeshInfo } from "./mesh/mesh-codec.ts";
 // The mesh format on the wire (VVM2): meshoptimizer's vertex and index codecs over quantized positions and normals.
 export { decodeCompressedMesh, encodeCompressedMesh, readCompressedMeshInfo } from "./mesh/compressed-mesh.ts";
+// A large mesh's coarse level of detail (meshoptimizer's simplifier), shown while the full mesh streams in.
+export { COARSE_TRIANGLE_BUDGET, simplifyMesh, type CoarseMesh } from "./mesh/coarse-mesh.ts";
 export { encodePly } from "./mesh/ply.ts";
 
 // Statistics for the transfer-function editor.
@@ -51,6 +57,9 @@ export type { Histogram } from "./stats/histogram.ts";
 export { histogram, moments } from "./stats/histogram.ts";
 export type { GradientStatistics } from "./stats/gradient.ts";
 export { gradientStatistics } from "./stats/gradient.ts";
+// The one starting transfer function of an untuned volume, for catalogue entries and the browser's own volumes.
+export type { SuggestedTransferFunction, SuggestionDomain, TransferLevels } from "./stats/suggest-transfer-function.ts";
+export { backgroundCutoff, suggestTransferFunction, transferLevels } from "./stats/suggest-transfer-function.ts";
 
 // Isosurface similarity maps and representative isovalues (docs/similarity-maps.md).
 export type { SimilarityMap, SimilarityMapOptions, SimilarityRunner } from "./similarity/similarity-map.ts";

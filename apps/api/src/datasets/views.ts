@@ -41,6 +41,18 @@ export function buildView(
         bytes: record.files[r.file]?.bytes ?? 0,
         meshBytes: r.meshBytes,
         url: `${variableUrl(id, variable)}/meshes/${index}`,
+        ...(r.coarse
+          ? {
+              coarse: {
+                vertices: r.coarse.vertices,
+                triangles: r.coarse.triangles,
+                bytes: record.files[r.coarse.file]?.bytes ?? 0,
+                meshBytes: r.coarse.meshBytes,
+                error: r.coarse.error,
+                url: `${variableUrl(id, variable)}/meshes/${index}/coarse`,
+              },
+            }
+          : {}),
       })),
     };
   }

@@ -402,6 +402,11 @@ const RULES: Record<string, Rule> = {
     path: () => "/api/datasets/nucleon/variables/value/meshes/0",
     expect: [200, 200, 200, 200, 200, 200, 200],
   },
+  // nucleon's meshes are under the coarse budget: the route is public and answers everyone alike (no coarse level).
+  "get /datasets/:id/variables/:variable/meshes/:index/coarse": {
+    path: () => "/api/datasets/nucleon/variables/value/meshes/0/coarse",
+    expect: [404, 404, 404, 404, 404, 404, 404],
+  },
   "get /surveys": { path: () => "/api/surveys", expect: [401, 403, 403, 200, 200, 403, 200] },
   // The instructor attaches the paper's survey (named, before the quiz, not required: attempts still start).
   "put /placements/:placementId/survey/settings": {

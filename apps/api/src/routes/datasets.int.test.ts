@@ -174,5 +174,17 @@ describe("GET /api/datasets", () => {
     );
     const mesh = await server.fetch("/api/datasets/blobs/variables/value/meshes/99");
     expect(mesh.status).toBe(404);
+    // The blobs' meshes are far under the coarse budget (volume mesh/coarse-mesh.ts): none has a coarse level, the
+    // listing says so, and asking for one names what is missing.
+    const view = DatasetViewSchema.parse(await (await server.fetch("/api/datasets/blobs")).json());
+    const reps = view.variables[0]!.build.state === "built" ? view.variables[0]!.build.representatives : [];
+    expect(reps.length).toBeGreaterThan(0);
+    expect(reps.filter((r) => r.coarse !== undefined)).toEqual([]);
+    const coarse = await server.fetch(`${reps[0]!.url}/coarse`);
+    expect(coarse.status).toBe(404);
+    expect(await coarse.json()).toEqual({
+      error: { code: "not_found", message: "This build has no meshes/0.coarse.vvm2.gz." },
+    });
+    expect((await server.fetch("/api/datasets/blobs/variables/value/meshes/x/coarse")).status).toBe(404);
   });
 });

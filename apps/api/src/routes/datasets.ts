@@ -12,6 +12,7 @@
 //   GET /api/datasets/:id/variables/:variable/similarity.json the isosurface similarity map and representatives
 //   GET /api/datasets/:id/variables/:variable/similarity.png  the map as a picture
 //   GET /api/datasets/:id/variables/:variable/meshes/:index   representative isosurface `index` (VVM2 binary)
+//   GET /api/datasets/:id/variables/:variable/meshes/:index/coarse  its coarse level of detail (VVM2), when it has one
 // Files carry strong ETags (content hashes) and are sent gzip-compressed to clients that accept it; the JSON views
 // carry content ETags too.
 import { resolve } from "node:path";
@@ -295,6 +296,25 @@ export function datasetRoutes(
       if (!/^\d+$/.test(params.index) || !Number.isSafeInteger(index))
         throw notFound(`No mesh "${params.index}": meshes are numbered from 0.`);
       return sendBuilt(req, res, params, `meshes/${index}.vvm2.gz`, auth);
+    },
+  });
+
+  defineRoute(ctx, router, {
+    method: "get",
+    path: "/datasets/:id/variables/:variable/meshes/:index/coarse",
+    tag: "datasets",
+    summary: "Representative isosurface `index` simplified to a triangle budget (VVM2), shown before the full mesh",
+    description: "Only meshes over the budget have one (the listing's `coarse`); 404 for the others.",
+    access: "public",
+    params: Mesh,
+    responses: { 200: { binary: "application/vnd.volumevisual.mesh" } },
+    errors: [404, 500],
+    etag: true,
+    handler: async ({ req, res, params, auth }) => {
+      const index = Number(params.index);
+      if (!/^\d+$/.test(params.index) || !Number.isSafeInteger(index))
+        throw notFound(`No mesh "${params.index}": meshes are numbered from 0.`);
+      return sendBuilt(req, res, params, `meshes/${index}.coarse.vvm2.gz`, auth);
     },
   });
 

@@ -24,6 +24,21 @@ export const DatasetRepresentativeSchema = z.object({
   /** The VVM2 mesh's size once the transfer's gzip is undone (a progress bar's total); absent when unknown. */
   meshBytes: z.number().int().optional(),
   url: z.string(),
+  /**
+   * A simplified level of detail of a large mesh (VVM2 too), to show while the full one arrives; absent when the
+   * mesh is small enough to be its own first level. `error`: the simplifier's estimate of its distance from the
+   * full surface, in mesh units.
+   */
+  coarse: z
+    .object({
+      vertices: z.number().int(),
+      triangles: z.number().int(),
+      bytes: z.number().int(),
+      meshBytes: z.number().int(),
+      error: z.number(),
+      url: z.string(),
+    })
+    .optional(),
 });
 export type DatasetRepresentative = z.output<typeof DatasetRepresentativeSchema>;
 

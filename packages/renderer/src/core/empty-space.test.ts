@@ -1,4 +1,5 @@
 import type { TransferFunction } from "@volumevisual/quiz-schema";
+import { createVolume, type Volume } from "@volumevisual/volume";
 import { describe, expect, it } from "vitest";
 import { normalizeVoxels, trilinear } from "../reference/voxels.ts";
 import { syntheticVolume } from "../synthetic/volumes.ts";
@@ -54,5 +55,63 @@ describe("empty-space skipping", () => {
       buildTransferTable({ colorNodes: [{ value: 0, color: "#000000" }], opacityNodes: [{ value: 0, opacity: 0 }] }, 1),
     );
     expect(none.every((o) => o === 0)).toBe(true);
+  });
+});
+
+/** The rule blockRanges implements, one voxel at a time: every block the voxel's samples reach gets its value. */
+function blockRangesByVoxel(volume: Volume) {
+  const [nx, ny, nz] = volume.dims;
+  const nb = (n: number) => Math.max(1, Math.ceil((n - 1) / BLOCK_SIZE));
+  const [bx, by, bz] = [nb(nx), nb(ny), nb(nz)];
+  const min = new Float32Array(bx * by * bz).fill(Infinity);
+  const max = new Float32Array(bx * by * bz).fill(-Infinity);
+  const [lo, hi] = volume.range;
+  const k = hi > lo ? 1 / (hi - lo) : 0;
+  const owners = (i: number, n: number): [number, number] => {
+    const b = Math.floor(i / BLOCK_SIZE);
+    if (b >= n) return [n - 1, n - 1];
+    return i % BLOCK_SIZE === 0 && i > 0 ? [b - 1, b] : [b, b];
+  };
+  let i = 0;
+  for (let z = 0; z < nz; z++)
+    for (let y = 0; y < ny; y++)
+      for (let x = 0; x < nx; x++) {
+        const raw = volume.data[i++]!;
+        const v = Number.isFinite(raw) ? Math.min(1, Math.max(0, (raw - lo) * k)) : 0;
+        const [x0, x1] = owners(x, bx);
+        const [y0, y1] = owners(y, by);
+        const [z0, z1] = owners(z, bz);
+        for (let c = z0; c <= z1; c++)
+          for (let b = y0; b <= y1; b++)
+            for (let a = x0; a <= x1; a++) {
+              const j = a + bx * (b + by * c);
+              if (v < min[j]!) min[j] = v;
+              if (v > max[j]!) max[j] = v;
+            }
+      }
+  return { blocks: [bx, by, bz], min, max };
+}
+
+describe("blockRanges", () => {
+  it.each([
+    ["marschner-lobb 29 x 20 x 41 (float32)", syntheticVolume("marschner-lobb", { size: [29, 20, 41] })],
+    // 17 and 33 samples: the last sample sits on a block boundary (it belongs to the last block alone).
+    ["sphere 17 x 33 x 9 (uint8)", syntheticVolume("sphere", { size: [17, 33, 9], type: "uint8" })],
+    ["one sample thick (1 x 12 x 5)", syntheticVolume("sphere", { size: [1, 12, 5], type: "uint8" })],
+  ])("gives every block the same range as the voxel-by-voxel rule: %s", (_name, volume) => {
+    expect(blockRanges(volume)).toEqual(blockRangesByVoxel(volume));
+  });
+
+  it("counts a non-finite sample as the lowest value and clamps values outside the range", () => {
+    const data = new Float32Array(10 * 3 * 2).map((_, i) => i);
+    data[0] = Number.NaN;
+    data[59] = Number.POSITIVE_INFINITY;
+    // A declared range narrower than the data: values outside it clamp to 0 and 1.
+    const volume = createVolume({ dims: [10, 3, 2], data, type: "float32", range: [10, 50] });
+    const ranges = blockRanges(volume);
+    expect(ranges).toEqual(blockRangesByVoxel(volume));
+    expect(ranges.blocks).toEqual([2, 1, 1]);
+    expect(Array.from(ranges.min)).toEqual([0, 0]);
+    expect(Array.from(ranges.max)).toEqual([1, 1]);
   });
 });

@@ -20,34 +20,67 @@ export function blockRanges(volume: Volume): BlockRanges {
   const [nx, ny, nz] = volume.dims;
   const blocks = [nx, ny, nz].map((n) => Math.max(1, Math.ceil((n - 1) / BLOCK_SIZE))) as [number, number, number];
   const [bx, by, bz] = blocks;
-  const count = bx * by * bz;
-  const min = new Float32Array(count).fill(Infinity);
-  const max = new Float32Array(count).fill(-Infinity);
   const [lo, hi] = volume.range;
   const k = hi > lo ? 1 / (hi - lo) : 0;
   const data = volume.data;
-  // Each voxel belongs to the block it starts and, on a block boundary, to the one before it too.
-  const owners = (i: number, nb: number): [number, number] => {
-    const b = Math.floor(i / BLOCK_SIZE);
-    if (b >= nb) return [nb - 1, nb - 1];
-    return i % BLOCK_SIZE === 0 && i > 0 ? [b - 1, b] : [b, b];
-  };
-  let i = 0;
-  for (let z = 0; z < nz; z++) {
-    const [z0, z1] = owners(z, bz);
-    for (let y = 0; y < ny; y++) {
-      const [y0, y1] = owners(y, by);
-      for (let x = 0; x < nx; x++) {
-        const raw = data[i++]!;
-        const v = Number.isFinite(raw) ? Math.min(1, Math.max(0, (raw - lo) * k)) : 0;
-        const [x0, x1] = owners(x, bx);
-        for (let c = z0; c <= z1; c++)
-          for (let b = y0; b <= y1; b++)
-            for (let a = x0; a <= x1; a++) {
-              const j = a + bx * (b + by * c);
-              if (v < min[j]!) min[j] = v;
-              if (v > max[j]!) max[j] = v;
-            }
+  // Block b along an axis of n samples covers samples b * B to (b + 1) * B inclusive (a sample on a block boundary
+  // belongs to both blocks), the last block up to n - 1. A block's range is then a min and max over a box, taken one
+  // axis at a time (x, then y, then z): one pass over the voxels and two over much smaller arrays, instead of up to
+  // eight block updates per voxel (this runs on the main thread before a volume's first frame). Float32 rounding is
+  // monotonic, so keeping the partial results as float32 gives exactly the float32 of the true min and max.
+  const last = (b: number, n: number) => Math.min((b + 1) * BLOCK_SIZE, n - 1);
+  const normalize = (raw: number) => (Number.isFinite(raw) ? Math.min(1, Math.max(0, (raw - lo) * k)) : 0);
+  const integers = !(data instanceof Float32Array || data instanceof Float64Array);
+  const rowMin = new Float32Array(bx * ny * nz);
+  const rowMax = new Float32Array(bx * ny * nz);
+  for (let r = 0, o = 0; r < ny * nz; r++) {
+    const base = r * nx;
+    for (let a = 0; a < bx; a++, o++) {
+      let mn = Infinity;
+      let mx = -Infinity;
+      const end = last(a, nx);
+      if (integers) {
+        // Normalizing is monotonic: the extremes of the raw values give the extremes of the normalized ones.
+        for (let x = a * BLOCK_SIZE; x <= end; x++) {
+          const raw = data[base + x]!;
+          if (raw < mn) mn = raw;
+          if (raw > mx) mx = raw;
+        }
+        mn = normalize(mn);
+        mx = normalize(mx);
+      } else
+        for (let x = a * BLOCK_SIZE; x <= end; x++) {
+          const v = normalize(data[base + x]!);
+          if (v < mn) mn = v;
+          if (v > mx) mx = v;
+        }
+      rowMin[o] = mn;
+      rowMax[o] = mx;
+    }
+  }
+  const sliceMin = new Float32Array(bx * by * nz).fill(Infinity);
+  const sliceMax = new Float32Array(bx * by * nz).fill(-Infinity);
+  for (let z = 0; z < nz; z++)
+    for (let b = 0; b < by; b++) {
+      const out = bx * (b + by * z);
+      for (let y = b * BLOCK_SIZE, end = last(b, ny); y <= end; y++) {
+        const from = bx * (y + ny * z);
+        for (let a = 0; a < bx; a++) {
+          if (rowMin[from + a]! < sliceMin[out + a]!) sliceMin[out + a] = rowMin[from + a]!;
+          if (rowMax[from + a]! > sliceMax[out + a]!) sliceMax[out + a] = rowMax[from + a]!;
+        }
+      }
+    }
+  const count = bx * by * bz;
+  const min = new Float32Array(count).fill(Infinity);
+  const max = new Float32Array(count).fill(-Infinity);
+  for (let c = 0; c < bz; c++) {
+    const out = bx * by * c;
+    for (let z = c * BLOCK_SIZE, end = last(c, nz); z <= end; z++) {
+      const from = bx * by * z;
+      for (let j = 0; j < bx * by; j++) {
+        if (sliceMin[from + j]! < min[out + j]!) min[out + j] = sliceMin[from + j]!;
+        if (sliceMax[from + j]! > max[out + j]!) max[out + j] = sliceMax[from + j]!;
       }
     }
   }

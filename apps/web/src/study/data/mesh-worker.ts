@@ -10,7 +10,11 @@ const scope = self as unknown as {
 };
 const running = new Map<number, AbortController>();
 
+// Epoch milliseconds: the worker's clock and the page's have different origins.
+const epoch = () => performance.timeOrigin + performance.now();
+
 async function load(id: number, url: string, expected: number | null, signal: AbortSignal): Promise<void> {
+  const requested = epoch();
   const res = await fetch(url, { credentials: "same-origin", signal });
   if (!res.ok) {
     let message = `The server answered ${res.status} for the isosurface mesh.`;
@@ -52,9 +56,12 @@ async function load(id: number, url: string, expected: number | null, signal: Ab
     }
   }
   scope.postMessage({ id, kind: "progress", received, total: received });
+  const arrived = epoch();
   const mesh = await decodeCompressedMesh(bytes);
   if (signal.aborted) return;
-  scope.postMessage({ id, kind: "mesh", positions: mesh.positions, normals: mesh.normals, indices: mesh.indices }, [
+  const timing = { requested, received: arrived, decoded: epoch() };
+  const { positions, normals, indices } = mesh;
+  scope.postMessage({ id, kind: "mesh", positions, normals, indices, timing }, [
     mesh.positions.buffer,
     mesh.normals.buffer,
     mesh.indices.buffer,

@@ -1,7 +1,7 @@
 // The stage in React: a provider made once per page, the canvas behind the panels, and a hook that attaches a
 // panel's element to the viewer for as long as it is mounted.
 import type { PanelMode } from "@volumevisual/renderer";
-import { createContext, type ReactNode, type RefObject, useContext, useLayoutEffect } from "react";
+import { createContext, type ReactNode, type RefObject, useCallback, useContext, useLayoutEffect } from "react";
 import type { Stage } from "./stage.ts";
 
 const StageContext = createContext<Stage | null>(null);
@@ -19,16 +19,16 @@ export function useStage(): Stage {
 /** The one canvas all panels draw into; it sits behind them and lets every pointer event through. */
 export function StageCanvas() {
   const stage = useStage();
-  return (
-    <canvas
-      className="vv-stage-canvas"
-      aria-hidden="true"
-      ref={(canvas) => {
-        if (canvas) stage.attachCanvas(canvas);
-        else stage.detachCanvas();
-      }}
-    />
+  // One callback for the stage's lifetime: a new one each render would make React detach and attach the canvas
+  // again, and every attach makes a new WebGL context (uploads and shader compiles again, a second or more each).
+  const attach = useCallback(
+    (canvas: HTMLCanvasElement | null) => {
+      if (canvas) stage.attachCanvas(canvas);
+      else stage.detachCanvas();
+    },
+    [stage],
   );
+  return <canvas className="vv-stage-canvas" aria-hidden="true" ref={attach} />;
 }
 
 export function useStagePanel(id: string, ref: RefObject<HTMLElement | null>, mode: PanelMode): void {

@@ -8,10 +8,10 @@ import {
   createViewer,
   type Panel,
   type PanelMode,
-  supportsWebGL2,
   type Viewer,
   WebGL2UnavailableError,
 } from "@volumevisual/renderer";
+import { markLoad } from "../data/load-marks.ts";
 import type { StudyState, StudyStore } from "../store/study-store.ts";
 import { createFrameMarker } from "./frame-marks.ts";
 
@@ -57,6 +57,8 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
   let appliedMesh: unknown = null;
   let appliedJitter: number | null = null;
   let appliedVolume: unknown = null;
+  /** The volume the last frame showed (with params): until then its isosurface waits (meshHeld below). */
+  let drawnVolume: unknown = null;
   const marker = createFrameMarker();
   const panels = new Map<string, PanelEntry>();
 
@@ -80,6 +82,7 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
       try {
         viewer.setVolume(s.volume);
         appliedVolume = s.volume;
+        if (s.volume) markLoad("vv:study:volume-set", { dataset: s.dataset?.id ?? null });
       } catch (err) {
         s.reportVolumeError(err instanceof Error ? err.message : String(err));
       }
@@ -91,7 +94,7 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
       viewer.setJitterSeed(jitter);
     }
     // A mesh is only shown with its own data set's volume (its placement comes from the volume's box).
-    const mesh = s.volume ? s.mesh : null;
+    const mesh = s.volume && !meshHeld(s) ? s.mesh : null;
     if (mesh !== appliedMesh) {
       appliedMesh = mesh;
       viewer.setMesh(mesh);
@@ -99,11 +102,27 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
     if (s.params && (!prev || s.params !== prev.params)) viewer.setParams(s.params);
   }
 
+  /**
+   * The isosurface waits for the first frame of its volume: drawn in that frame too, its upload and shading (a
+   * million triangles on a software GPU) would hold back the first DVR frame, and the next frame shows it anyway.
+   * Not in superimposed mode, whose first frame is only complete with the surface inside.
+   */
+  function meshHeld(s: StudyState): boolean {
+    if (drawnVolume === s.volume) return false;
+    return ![...panels.values()].some((p) => p.mode === "superimposed");
+  }
+
+  /** After a frame: one that showed the volume lets its isosurface in (drawn by the frame that follows). */
+  function frameDrawn() {
+    const s = store.getState();
+    if (!appliedVolume || drawnVolume === appliedVolume || !s.params) return;
+    drawnVolume = appliedVolume;
+    if (s.volume === appliedVolume) apply(s, s);
+  }
+
   function start(target: HTMLCanvasElement) {
-    if (!supportsWebGL2()) {
-      onStatus({ state: "unavailable", message: new WebGL2UnavailableError().message });
-      return;
-    }
+    // No separate WebGL2 probe first (supportsWebGL2): createViewer says so itself (WebGL2UnavailableError), and a
+    // probe's throwaway context cost as much as the real one (a second or more on SwiftShader) before the first frame.
     try {
       viewer = createViewer(target, {
         // Phones report 3 device pixels per CSS pixel; 2 is as sharp to the eye at less than half the rays.
@@ -115,7 +134,8 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
           frames++;
           lastFrameMs = ms;
           target.dataset["frames"] = String(frames);
-          marker.drawn(store.getState(), appliedVolume, appliedMesh);
+          marker.drawn(store.getState(), appliedVolume, appliedMesh, ms);
+          frameDrawn();
         },
       });
     } catch (err) {
@@ -126,9 +146,11 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
       );
       return;
     }
+    markLoad("vv:study:viewer-ready");
     for (const p of panels.values()) p.handle = viewer.addPanel(p.element, p.mode);
     appliedMesh = null;
     appliedJitter = null;
+    drawnVolume = null;
     apply(store.getState(), null);
     unsubscribe = store.subscribe((s, prev) => apply(s, prev));
     onStatus({ state: "ready" });
@@ -168,6 +190,8 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
       if (!p || p.mode === mode) return;
       p.mode = mode;
       p.handle?.setMode(mode);
+      // Superimposed shows the surface at once (meshHeld).
+      if (mode === "superimposed") apply(store.getState(), store.getState());
     },
     removePanel(id) {
       const p = panels.get(id);
@@ -183,6 +207,11 @@ export function createStage(store: StudyStore, onStatus: (status: RendererStatus
     capture(id) {
       const p = panels.get(id);
       if (!viewer || !p?.handle) return null;
+      // A saved image shows everything there is: the isosurface too, even before the volume's first frame.
+      if (appliedVolume) {
+        drawnVolume = appliedVolume;
+        apply(store.getState(), store.getState());
+      }
       viewer.render();
       const image = viewer.readPixels(p.handle);
       if (image.width === 0 || image.height === 0) return null;

@@ -18,6 +18,7 @@ import { variableOf } from "../data/catalogue.ts";
 import type { DatasetDeps } from "../data/dataset-deps.ts";
 import { isLocalId } from "../local/local-process.ts";
 import { MeshCache } from "../data/mesh-cache.ts";
+import { loadRepresentativeMesh, type MeshLevel } from "../data/mesh-levels.ts";
 import { prefetchNeighbours } from "../data/mesh-prefetch.ts";
 import type { ViewState } from "../state/url-state.ts";
 import { idleLoad, type LoadState } from "./load-state.ts";
@@ -91,17 +92,17 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
       const generation = load.generation;
       const request = ++meshRequest;
       const key = MeshCache.key(dataset.id, variable.id, isovalue);
-      const cached = meshes.get(key);
-      const done = (mesh: IsoMesh, source: "prebuilt" | "worker") => {
-        if (!current(generation) || request !== meshRequest) return;
-        meshes.set(key, { mesh, source });
-        set({
-          mesh,
-          load: { ...get().load, mesh: { status: "ready", isovalue, source, progress: null, error: null } },
-        });
+      const wanted = () => current(generation) && request === meshRequest;
+      const show = (mesh: IsoMesh, source: "prebuilt" | "worker", level: MeshLevel) => {
+        if (!wanted()) return false;
+        // A coarse level stays "loading": the full mesh is on its way, and the page is settled only with it.
+        const status = level === "full" ? "ready" : "loading";
+        set({ mesh, load: { ...get().load, mesh: { status, isovalue, source, level, progress: null, error: null } } });
+        return true;
       };
+      const cached = meshes.get(key);
       if (cached) {
-        done(cached.mesh, cached.source);
+        show(cached.mesh, cached.source, "full");
         return;
       }
       const rep = representatives().find((r) => r.isovalue === isovalue);
@@ -110,24 +111,35 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
       if (!prebuilt && !volume) {
         // Marching cubes needs the volume; ensureMesh runs again when it arrives.
         patchLoad(generation, () => ({
-          mesh: { status: "loading", isovalue: null, source: "worker", progress: null, error: null },
+          mesh: { status: "loading", isovalue: null, source: "worker", level: null, progress: null, error: null },
         }));
         return;
       }
       const source = prebuilt ? "prebuilt" : "worker";
-      patchLoad(generation, () => ({ mesh: { status: "loading", isovalue, source, progress: null, error: null } }));
+      patchLoad(generation, () => ({
+        mesh: { status: "loading", isovalue, source, level: null, progress: null, error: null },
+      }));
       try {
         const signal = controller?.signal;
-        const mesh = prebuilt
-          ? await deps.fetchMesh(
-              prebuilt,
-              (progress) => {
-                if (request === meshRequest) patchLoad(generation, (l) => ({ mesh: { ...l.mesh, progress } }));
-              },
-              signal,
-            )
-          : await deps.extractMesh(volume!, isovalue);
-        done(mesh, source);
+        if (prebuilt) {
+          // Coarse first when the mesh is large (data/mesh-levels.ts), then the full one in its place.
+          await loadRepresentativeMesh(
+            deps,
+            meshes,
+            prebuilt,
+            key,
+            (mesh, level) => show(mesh, "prebuilt", level),
+            (progress) => {
+              if (request === meshRequest) patchLoad(generation, (l) => ({ mesh: { ...l.mesh, progress } }));
+            },
+            signal,
+          );
+        } else {
+          const mesh = await deps.extractMesh(volume!, isovalue);
+          if (wanted()) meshes.set(key, { mesh, source: "worker" });
+          show(mesh, "worker", "full");
+        }
+        // Neighbours only once this mesh is in, so they never compete with it.
         if (prebuilt && current(generation) && signal)
           void prefetchNeighbours(
             deps,
@@ -207,6 +219,13 @@ export function createDatasetSlice(deps: DatasetDeps): StateCreator<StudyState, 
               datasets: get().catalogue.datasets.map((d) => (d.id === view.id ? view : d)),
             },
           });
+          // A volume opened in this browser learns its default isovalue (its most representative one) only now:
+          // an isovalue nobody has moved from the placeholder default goes there (study/local/local-process.ts).
+          const { params, defaults } = get();
+          const next = v?.defaults.isovalue;
+          if (isLocalId(dataset.id) && params && defaults && next !== undefined)
+            if (params.isovalue === defaults.isovalue && defaults.isovalue !== next)
+              set({ defaults: { ...defaults, isovalue: next }, params: { ...params, isovalue: next } });
         }
         patchLoad(generation, () => ({ derived: { status: "ready", stage: null, fraction: 1, message: null } }));
         void ensureMesh();

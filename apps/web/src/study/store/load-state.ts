@@ -22,6 +22,8 @@ export interface MeshLoad {
   status: PartStatus;
   isovalue: number | null;
   source: "prebuilt" | "worker" | null;
+  /** Which level of detail is on screen (data/mesh-levels.ts): "coarse" while the full mesh streams in. */
+  level: "coarse" | "full" | null;
   progress: ByteProgress | null;
   error: string | null;
 }
@@ -49,7 +51,7 @@ export const idleLoad = (generation = 0): LoadState => ({
   params: "idle",
   volume: { status: "idle", progress: null, error: null },
   derived: { status: "idle", stage: null, fraction: null, message: null },
-  mesh: { status: "idle", isovalue: null, source: null, progress: null, error: null },
+  mesh: { status: "idle", isovalue: null, source: null, level: null, progress: null, error: null },
   notices: [],
 });
 

@@ -113,7 +113,7 @@ function controlledDeps(datasets: DatasetView[]) {
     fetchVolume: (v) => wait(v.urls.volume),
     fetchStats: (v) => wait(v.urls.stats),
     fetchSimilarity: (v) => wait(v.urls.similarity),
-    fetchMesh: (r) => wait(r.url),
+    fetchMesh: (r, _progress, _signal, level) => wait(level === "coarse" && r.coarse ? r.coarse.url : r.url),
     extractMesh: (_v, iso) => wait(`worker/${iso}`),
     dispose: () => undefined,
   };
@@ -273,5 +273,39 @@ describe("study store: editing", () => {
     expect(store.getState().params).toEqual(changed);
     expect(store.getState().viewMode).toBe("superimposed");
     expect(store.getState().beforeReset).toBeNull();
+  });
+});
+
+describe("study store: a large mesh's coarse level first", () => {
+  it("shows the coarse level while the full mesh loads, and is settled only with the full one", async () => {
+    const large: DatasetRepresentative = {
+      ...rep(10),
+      coarse: { vertices: 3, triangles: 1, bytes: 10, meshBytes: 12, error: 0.5, url: "mesh/10/coarse" },
+    };
+    const a = dataset("a", [large, rep(20)]);
+    const { deps, answer, calls } = controlledDeps([a]);
+    const store = createStudyStore({ deps });
+    void store.getState().openDataset({ id: "a" });
+    await tick();
+    answer("a/p", paramsFor("a", 10));
+    answer("a/v", volumeOf(1));
+    answer("a/s", stats);
+    answer("a/m", similarity);
+    await tick();
+    expect(calls.filter((c) => c.startsWith("mesh/"))).toEqual(["mesh/10/coarse"]);
+    answer("mesh/10/coarse", meshOf(3));
+    await tick();
+    let s = store.getState();
+    expect(s.mesh?.indices.length).toBe(3);
+    expect(s.load.mesh).toMatchObject({ status: "loading", isovalue: 10, level: "coarse" });
+    expect(isSettled(s.load, 10)).toBe(false);
+    // The full mesh is asked for right after the coarse one, and nothing else until it is in.
+    expect(calls.filter((c) => c.startsWith("mesh/"))).toEqual(["mesh/10/coarse", "mesh/10"]);
+    answer("mesh/10", meshOf(30));
+    await tick();
+    s = store.getState();
+    expect(s.mesh?.indices.length).toBe(30);
+    expect(s.load.mesh).toMatchObject({ status: "ready", isovalue: 10, level: "full" });
+    expect(isSettled(s.load, 10)).toBe(true);
   });
 });
