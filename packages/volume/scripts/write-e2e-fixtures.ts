@@ -6,23 +6,9 @@ import { mkdirSync, rmSync, writeFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import { createVolume, encodeNrrd, type Vec3 } from "../src/index.ts";
 import { writeDicomSeries } from "../src/testing/dicom-writer.ts";
+import { phantomValues as phantom } from "../src/testing/phantom.ts";
 
 const root = fileURLToPath(new URL("../../../e2e/fixtures/", import.meta.url));
-
-/** A sphere (high) and a box (middle) in a background (low), sampled on `dims`. */
-function phantom(dims: Vec3, low: number, mid: number, high: number): number[] {
-  const [nx, ny, nz] = dims;
-  const out: number[] = [];
-  for (let z = 0; z < nz; z++)
-    for (let y = 0; y < ny; y++)
-      for (let x = 0; x < nx; x++) {
-        const u = [(x + 0.5) / nx, (y + 0.5) / ny, (z + 0.5) / nz] as const;
-        const sphere = Math.hypot(u[0] - 0.35, u[1] - 0.5, u[2] - 0.5) < 0.25;
-        const box = u[0] > 0.6 && u[0] < 0.9 && u[1] > 0.2 && u[1] < 0.8 && u[2] > 0.25 && u[2] < 0.75;
-        out.push(sphere ? high : box ? mid : low);
-      }
-  return out;
-}
 
 // DICOM: 32x32x12 int16 stored values, CT-style rescale (intercept -1024): air -1000, box 300, sphere 1000.
 const dicomDims: Vec3 = [32, 32, 12];
