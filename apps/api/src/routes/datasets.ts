@@ -50,6 +50,14 @@ const Dataset = z.object({ id: z.string() });
 const Variable = Dataset.extend({ variable: z.string() });
 const Mesh = Variable.extend({ index: z.string() });
 
+/** A mesh's number in the path: digits only, so no other file of the build can be named through it. */
+function meshIndex(text: string): number {
+  const index = Number(text);
+  if (!/^\d+$/.test(text) || !Number.isSafeInteger(index))
+    throw notFound(`No mesh "${text}": meshes are numbered from 0.`);
+  return index;
+}
+
 export function datasetRoutes(
   ctx: AppContext,
   service: DatasetService = createDatasetService(ctx),
@@ -291,12 +299,8 @@ export function datasetRoutes(
     responses: { 200: { binary: "application/vnd.volumevisual.mesh" } },
     errors: [404, 500],
     etag: true,
-    handler: async ({ req, res, params, auth }) => {
-      const index = Number(params.index);
-      if (!/^\d+$/.test(params.index) || !Number.isSafeInteger(index))
-        throw notFound(`No mesh "${params.index}": meshes are numbered from 0.`);
-      return sendBuilt(req, res, params, `meshes/${index}.vvm2.gz`, auth);
-    },
+    handler: async ({ req, res, params, auth }) =>
+      sendBuilt(req, res, params, `meshes/${meshIndex(params.index)}.vvm2.gz`, auth),
   });
 
   defineRoute(ctx, router, {
@@ -310,12 +314,8 @@ export function datasetRoutes(
     responses: { 200: { binary: "application/vnd.volumevisual.mesh" } },
     errors: [404, 500],
     etag: true,
-    handler: async ({ req, res, params, auth }) => {
-      const index = Number(params.index);
-      if (!/^\d+$/.test(params.index) || !Number.isSafeInteger(index))
-        throw notFound(`No mesh "${params.index}": meshes are numbered from 0.`);
-      return sendBuilt(req, res, params, `meshes/${index}.coarse.vvm2.gz`, auth);
-    },
+    handler: async ({ req, res, params, auth }) =>
+      sendBuilt(req, res, params, `meshes/${meshIndex(params.index)}.coarse.vvm2.gz`, auth),
   });
 
   return router;
