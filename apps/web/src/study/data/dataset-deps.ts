@@ -7,7 +7,6 @@ import {
   DatasetViewSchema,
   migrateRenderParams,
   type DatasetCatalogue,
-  type DatasetRepresentative,
   type DatasetSimilarity,
   type DatasetStats,
   type DatasetVariableView,
@@ -21,7 +20,6 @@ import { takeEarlyCatalogue, takeEarlyVolume } from "./early-fetch.ts";
 import { type BuildWait, type ByteProgress, fetchBuilt, fetchBytes, fetchJson } from "./http.ts";
 import { markLoad } from "./load-marks.ts";
 import { createMeshClient, type MeshClient } from "./mesh-client.ts";
-import type { MeshLevel } from "./mesh-levels.ts";
 
 export interface DatasetDeps {
   fetchCatalogue(signal?: AbortSignal): Promise<DatasetCatalogue>;
@@ -43,12 +41,7 @@ export interface DatasetDeps {
     signal?: AbortSignal,
   ): Promise<DatasetSimilarity>;
   /** The representative's mesh, or its coarse level of detail (`rep.coarse`; data/mesh-levels.ts). */
-  fetchMesh(
-    rep: DatasetRepresentative,
-    onProgress: (p: ByteProgress) => void,
-    signal?: AbortSignal,
-    level?: MeshLevel,
-  ): Promise<IsoMesh>;
+  fetchMesh: MeshClient["fetchMesh"];
   /** Marching cubes on the client (a Web Worker); rejects with an AbortError when a newer request replaces it. */
   extractMesh(volume: Volume, isovalue: number): Promise<IsoMesh>;
   dispose(): void;

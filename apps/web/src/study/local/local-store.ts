@@ -22,6 +22,15 @@ import type { RawLayout } from "./open-files.ts";
 
 export type StepState = { status: "waiting" | "running" | "done"; fraction: number; detail: string | null };
 
+/** What the panel says of a job that failed: the file, the importer's typed code where there is one, and why. */
+function failure(label: string | null, err: unknown): NonNullable<LocalPanelState["error"]> {
+  return {
+    file: label ?? "the file",
+    code: err instanceof LocalVolumeError ? err.code : null,
+    message: err instanceof Error ? err.message : String(err),
+  };
+}
+
 export interface LocalPanelState {
   /** The files of the job (kept for the raw form and the downsample offer, which rerun it). */
   files: File[] | null;
@@ -162,11 +171,7 @@ export function createLocalPanelStore(options: LocalPanelOptions): LocalPanelSto
             else
               set({
                 job: null,
-                error: {
-                  file: get().label ?? "the file",
-                  code: err instanceof LocalVolumeError ? err.code : null,
-                  message: err instanceof Error ? err.message : String(err),
-                },
+                error: failure(get().label, err),
               });
           },
         );
@@ -208,11 +213,7 @@ export function createLocalPanelStore(options: LocalPanelOptions): LocalPanelSto
           }
           set({
             job: null,
-            error: {
-              file: get().label ?? "the file",
-              code: err instanceof LocalVolumeError ? err.code : null,
-              message: err instanceof Error ? err.message : String(err),
-            },
+            error: failure(get().label, err),
           });
         },
       );
