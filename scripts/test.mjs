@@ -151,7 +151,12 @@ async function vitest(project) {
   if (!report) return { passed: 0, failed: 1, note: `(vitest exited ${code} without a report)` };
   const failed = report.numFailedTests + (code !== 0 && report.numFailedTests === 0 ? 1 : 0);
   const note = report.numPendingTests ? `(${report.numPendingTests} skipped)` : "";
-  return { passed: report.numPassedTests, failed, note, failures: vitestFailures(report) };
+  const failures = vitestFailures(report);
+  // Vitest fails a run on an error no test caught (an uncaught exception, an unhandled rejection) and writes it to
+  // the log only: say so, since no test names it.
+  if (code !== 0 && failures.length === 0)
+    failures.push(`vitest exited ${code} with every test passed: an unhandled error, printed above "Test Files"`);
+  return { passed: report.numPassedTests, failed, note, failures };
 }
 await stage("unit", () => vitest("unit"));
 await stage("integration", () => vitest("integration"));

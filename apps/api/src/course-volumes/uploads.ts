@@ -42,15 +42,22 @@ class TusReplyError extends Error {
 }
 const tusError = (status: number, code: string, message: string) => new TusReplyError(status, code, message);
 
+/**
+ * tus's FileStore, less the folder check its constructor starts: that check makes the folder asynchronously and
+ * throws from a callback when it fails, an uncaught exception that ends the process (a server whose DATA_DIR is
+ * removed while it starts or stops). mountVolumeUploads makes the folder first, synchronously, where a failure is
+ * an ordinary error.
+ */
+export class UploadFileStore extends FileStore {}
+(UploadFileStore.prototype as unknown as { checkOrCreateDirectory: () => void }).checkOrCreateDirectory = () => {};
+
 export function mountVolumeUploads(ctx: AppContext, router: Router, service: CourseVolumeService): void {
   const caller = new AsyncLocalStorage<Auth>();
   const db = () => ctx.db();
-  // FileStore's constructor makes its folder asynchronously and throws from a callback when that fails (a server
-  // whose DATA_DIR is removed while it starts): made here first, synchronously, it has nothing left to make.
   mkdirSync(service.uploadsDir, { recursive: true });
   const tus = new Server({
     path: `/api${UPLOADS_PATH}`,
-    datastore: new FileStore({ directory: service.uploadsDir }),
+    datastore: new UploadFileStore({ directory: service.uploadsDir }),
     relativeLocation: true,
     // Same-origin only: the web app is served from this origin, and no other site may drive an upload.
     allowedOrigins: () => false,
