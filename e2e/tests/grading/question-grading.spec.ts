@@ -138,6 +138,11 @@ test("a TA grades Q18 for ten students, accepting the grader with one key press 
 
   // What the server holds: the eight accepted keep the grader's points and source and are reviewed by the TA; the
   // override and the adjustment are the TA's scores.
+  // The loop waits for nothing after its last key press: when that was an accept, its request may still be on its
+  // way, so wait until the server has marked all eight reviewed.
+  await expect
+    .poll(async () => (await mine()).filter((i) => accepted.has(i.attemptId) && i.reviewed).length)
+    .toBe(accepted.size);
   const after = await mine();
   const by = new Map(after.map((i) => [i.attemptId, i]));
   for (const id of accepted)
