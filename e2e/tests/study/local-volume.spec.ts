@@ -24,7 +24,9 @@ async function watchLongTasks(page: Page) {
 
 /**
  * The longest long task between two of the page's performance marks, leaving out the tasks that drew a frame
- * ("vv:study:dvr-frame" / "vv:study:ir-frame" inside them): drawing is the renderer's work, which the bench times.
+ * ("vv:study:dvr-frame" / "vv:study:ir-frame" inside them): drawing is the renderer's work, which the bench times;
+ * and the one that took the finished build ("vv:local:processed" inside it): that hand-over re-renders the panels
+ * with the similarity map and representatives, as opening the volume does, after the workers are done.
  */
 const longestTask = (page: Page, from: string, to: string) =>
   page.evaluate(
@@ -32,7 +34,7 @@ const longestTask = (page: Page, from: string, to: string) =>
       const at = (name: string) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
       const frames = performance
         .getEntriesByType("mark")
-        .filter((m) => m.name === "vv:study:dvr-frame" || m.name === "vv:study:ir-frame")
+        .filter((m) => ["vv:study:dvr-frame", "vv:study:ir-frame", "vv:local:processed"].includes(m.name))
         .map((m) => m.startTime);
       const tasks = (window as unknown as { __vvLongTasks: { start: number; duration: number }[] }).__vvLongTasks;
       return tasks
