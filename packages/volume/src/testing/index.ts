@@ -4,5 +4,5 @@ export type { BrokenDrop } from "./broken-files.ts";
 export { brokenVolumeFiles } from "./broken-files.ts";
 export type { DicomSeriesSpec, DicomSliceSpec } from "./dicom-writer.ts";
 export { writeDicomSeries, writeDicomSlice } from "./dicom-writer.ts";
-export { nrrdFile, sampleVolume } from "./fixtures.ts";
+export { niftiFile, nrrdFile, sampleVolume } from "./fixtures.ts";
 export { phantomValues } from "./phantom.ts";
