@@ -8,6 +8,7 @@ import { useCallback, useEffect, useId, useRef, useState } from "react";
 import { studyPath } from "../../router/routes.ts";
 import { useSession } from "../../lib/session/session.ts";
 import { deleteCourseVolume, listCourseVolumes, shareVolume, type Share } from "./course-volumes-api.ts";
+import { pickedFolder } from "../../lib/dom/picked-files.ts";
 import { missingPartner, uploadFileOf } from "./pack-files.ts";
 import "./course-volumes.css";
 
@@ -62,8 +63,7 @@ function SharePanel() {
     setPhase({ kind: "idle" });
     const first = picked[0];
     if (!first || title) return;
-    const path = (first as File & { webkitRelativePath?: string }).webkitRelativePath ?? "";
-    const name = picked.length > 1 && path.includes("/") ? path.split("/")[0]! : first.name;
+    const name = (picked.length > 1 ? pickedFolder(picked) : null) ?? first.name;
     setTitle(name.replace(/\.(nii\.gz|[a-z0-9]+)$/i, "").slice(0, 80));
   };
 

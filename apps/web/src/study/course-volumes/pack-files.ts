@@ -4,6 +4,7 @@
 // is the same bytes for the same files and keeps their newest time, so tus-js-client finds a stopped upload of
 // the same selection again and resumes it.
 import { packedName } from "@volumevisual/volume";
+import { pickedName } from "../../lib/dom/picked-files.ts";
 
 export interface PackRequest {
   files: File[];
@@ -12,8 +13,7 @@ export interface PackRequest {
 }
 export type PackReply = { ok: true; zip: Uint8Array } | { ok: false; message: string };
 
-/** The name a picked file goes by: its path inside the picked folder, else its name. */
-export const pickedName = (f: File) => (f as File & { webkitRelativePath?: string }).webkitRelativePath || f.name;
+export { pickedName };
 
 /** What a lone pick that needs a second file should be told, or null ("head.nhdr" keeps its voxels elsewhere). */
 export function missingPartner(files: readonly File[]): string | null {

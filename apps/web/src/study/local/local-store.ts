@@ -6,6 +6,7 @@
 // representatives, still with its steps and Cancel; Cancel then stops only that, and the volume stays open.
 import type { RawGuess } from "@volumevisual/volume";
 import { createStore, type StoreApi } from "zustand/vanilla";
+import { pickedFolder } from "../../lib/dom/picked-files.ts";
 import { listLocal, removeLocal, type LocalListEntry } from "./local-db.ts";
 import { describeLimit } from "./local-limit.ts";
 import { formatBytes, LOCAL_VOLUME_MAX_BYTES } from "./local-process.ts";
@@ -70,9 +71,7 @@ const freshSteps = () =>
 
 export function labelOf(files: File[]): string {
   if (files.length === 1) return files[0]!.name;
-  const path = (files[0] as File & { webkitRelativePath?: string }).webkitRelativePath;
-  const folder = path?.includes("/") ? path.split("/")[0] : null;
-  return `${folder ?? files[0]!.name} (${files.length} files)`;
+  return `${pickedFolder(files) ?? files[0]!.name} (${files.length} files)`;
 }
 
 const mark = (name: string) => {

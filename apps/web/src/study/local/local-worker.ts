@@ -20,6 +20,7 @@ import {
   type IsosurfaceMesh,
   type Volume,
 } from "@volumevisual/volume";
+import { pickedName } from "../../lib/dom/picked-files.ts";
 import { readLocalData, readLocalMeta, saveLocal, type LocalData, type LocalMeta } from "./local-db.ts";
 import {
   downsampleByTwo,
@@ -89,7 +90,7 @@ async function open(request: Extract<LocalRequest, { type: "open" }>): Promise<v
   const files: LocalFile[] = [];
   let total = 0;
   for (const [i, file] of request.files.entries()) {
-    const name = (file as File & { webkitRelativePath?: string }).webkitRelativePath || file.name;
+    const name = pickedName(file);
     files.push({ name, bytes: new Uint8Array(await file.arrayBuffer()) });
     total += file.size;
     progress("read", (i + 1) / request.files.length, name);
