@@ -4,6 +4,7 @@
 // more later on a slow machine. The study's deps (data/dataset-deps.ts) take these answers instead of asking again.
 // Nothing here is trusted: the taker still parses the catalogue with DatasetCatalogueSchema, and a volume is only
 // handed over for the exact URL the parsed catalogue names (and only a same-origin /api/ path is fetched at all).
+import { matchPath } from "../../router/routes.ts";
 import { fetchBytes, type ByteProgress } from "./http.ts";
 
 /** An early answer nobody took within this long is dropped: a later open asks again rather than use old data. */
@@ -23,14 +24,9 @@ let volume: Promise<EarlyVolume | null> | null = null;
 
 /** The dataset id and `var=` of a /study/<id> address; null elsewhere and for a browser's own volumes. */
 export function studyTarget(pathname: string, search: string): { id: string; variable: string | null } | null {
-  const m = /^\/study\/([^/]+)\/?$/.exec(pathname);
-  if (!m) return null;
-  let id: string;
-  try {
-    id = decodeURIComponent(m[1]!);
-  } catch {
-    return null;
-  }
+  // The router's own matching, so the early requests start exactly where the study page will open.
+  const id = matchPath("/study/:datasetId", pathname)?.["datasetId"];
+  if (id === undefined) return null;
   // A volume opened in this browser (study/local/) is on no server.
   if (id.startsWith("local:")) return null;
   return { id, variable: new URLSearchParams(search).get("var") };
